@@ -1,0 +1,27 @@
+#pragma once
+// Atomic output: content goes to a temporary file beside the target, then is renamed over it, so
+// a failure never leaves a half-written output.
+#include <filesystem>
+#include <functional>
+#include <ostream>
+#include <string_view>
+
+#include <papilio/core/expected.hpp>
+
+namespace papilio {
+
+// Writes `content` to `path` atomically. Fails (io) naming the path if the folder is missing or
+// unwritable, or the path is a directory. "-" writes to stdout.
+Status write_file_atomic(const std::filesystem::path& path, std::string_view content);
+
+// Same, with the content produced by a writer callback (for large outputs).
+Status write_file_atomic(const std::filesystem::path& path,
+                         const std::function<Status(std::ostream&)>& writer);
+
+// Reads a whole file; fails (io) naming the path if it is missing, a directory or unreadable.
+Expected<std::string> read_file(const std::filesystem::path& path);
+
+// Fails (usage) when `output` names the same file as `input` (papilio never overwrites an input).
+Status check_not_same_file(const std::filesystem::path& input, const std::filesystem::path& output);
+
+}  // namespace papilio

@@ -1,0 +1,20 @@
+# One GoogleTest binary for the unit, property, golden and CLI tests. Files are picked up by glob,
+# so a new test file needs no edit here. Tests that read ../shared fail loudly when it is missing.
+file(GLOB_RECURSE papilio_test_sources CONFIGURE_DEPENDS
+     ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
+add_executable(papilio_tests ${papilio_test_sources})
+target_include_directories(papilio_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(papilio_tests PRIVATE papilio::papilio GTest::gtest_main GTest::gmock
+                      papilio_warnings papilio_sanitizers papilio_xgboost)
+get_filename_component(papilio_shared_dir "${PROJECT_SOURCE_DIR}/../shared" ABSOLUTE)
+set(PAPILIO_SHARED_DIR "${papilio_shared_dir}" CACHE PATH "The shared/ folder with the reference data")
+target_compile_definitions(papilio_tests PRIVATE
+  PAPILIO_SHARED_DIR="${PAPILIO_SHARED_DIR}"
+  PAPILIO_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  PAPILIO_BINARY="$<TARGET_FILE:papilio>")
+add_dependencies(papilio_tests papilio)
+
+include(GoogleTest)
+gtest_discover_tests(papilio_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
