@@ -1,0 +1,95 @@
+#include <papilio/core/spline.hpp>
+
+#include <cmath>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+namespace papilio {
+namespace {
+
+double cubic(double x) { return 0.5 * x * x * x - 2.0 * x * x + x - 3.0; }
+
+TEST(Spline, NotAKnotReproducesACubicExactly) {
+  const std::vector<double> x = {0.0, 0.7, 1.5, 3.0, 3.2, 5.0, 8.0};
+  std::vector<double> y;
+  for (double v : x) y.push_back(cubic(v));
+  const PiecewiseCubic s = make_cubic_spline(x, y);
+  for (double t = -1.0; t <= 9.0; t += 0.173) EXPECT_NEAR(s(t), cubic(t), 1e-9) << "t = " << t;
+}
+
+TEST(Spline, NaturalMatchesHandComputedCase) {
+  // Knots (0,0), (1,1), (2,0), natural ends: M1 = -3, so on [0,1] S = 1.5 t - 0.5 t^3.
+  const std::vector<double> x = {0, 1, 2}, y = {0, 1, 0};
+  const PiecewiseCubic s = make_cubic_spline(x, y, SplineEnd::natural);
+  EXPECT_NEAR(s(0.5), 0.6875, 1e-12);
+  EXPECT_NEAR(s(1.5), 0.6875, 1e-12);
+  EXPECT_NEAR(s(1.0), 1.0, 1e-12);
+}
+
+TEST(Spline, ThreeKnotsGiveTheParabola) {
+  const std::vector<double> x = {0, 1, 2}, y = {0, 1, 0};  // y = 2x - x^2
+  const PiecewiseCubic s = make_cubic_spline(x, y);
+  EXPECT_NEAR(s(0.5), 0.75, 1e-12);
+  EXPECT_NEAR(s(3.0), -3.0, 1e-12);
+}
+
+TEST(Spline, OneAndTwoKnotsGiveConstantAndLine) {
+  const std::vector<double> x1 = {2.0}, y1 = {5.0};
+  EXPECT_EQ(make_cubic_spline(x1, y1)(-10.0), 5.0);
+  const std::vector<double> x2 = {1.0, 3.0}, y2 = {1.0, 5.0};
+  const PiecewiseCubic line = make_cubic_spline(x2, y2);
+  EXPECT_NEAR(line(2.0), 3.0, 1e-12);
+  EXPECT_NEAR(line(4.0), 7.0, 1e-12);
+}
+
+// Not-a-knot means one cubic over the first two and the last two intervals: its third derivative,
+// measured by a third difference inside each piece, is the same on both sides of knot 1.
+TEST(Spline, NotAKnotHasContinuousThirdDerivativeAtSecondKnot) {
+  const std::vector<double> x = {0, 1, 2.5, 3, 4.5, 6}, y = {0, 2, -1, 0.5, 3, 1};
+  const PiecewiseCubic s = make_cubic_spline(x, y);
+  auto third = [&](double a, double h) { return (s(a + 3 * h) - 3 * s(a + 2 * h) + 3 * s(a + h) - s(a)) / (h * h * h); };
+  EXPECT_NEAR(third(0.1, 0.2), third(1.1, 0.3), 1e-6);
+  EXPECT_NEAR(third(3.1, 0.3), third(4.6, 0.3), 1e-6);
+  EXPECT_GT(std::abs(third(1.1, 0.3) - third(2.55, 0.1)), 1e-3);  // a genuine knot at x = 2.5
+}
+
+TEST(Spline, EvaluateSortedMatchesPointwise) {
+  const std::vector<double> x = {0, 1, 2, 4, 5}, y = {1, 3, 2, 2, 0};
+  const PiecewiseCubic s = make_cubic_spline(x, y);
+  const std::vector<double> t = {-0.5, 0.0, 0.3, 1.0, 2.2, 3.9, 4.0, 5.5};
+  std::vector<double> out(t.size());
+  s.evaluate_sorted(t, out);
+  for (std::size_t i = 0; i < t.size(); ++i) EXPECT_DOUBLE_EQ(out[i], s(t[i]));
+}
+
+TEST(Pchip, IsMonotoneOnMonotoneDataAndInterpolates) {
+  const std::vector<double> x = {0, 1, 2, 3, 4, 5}, y = {0, 0.1, 0.2, 5, 5.1, 5.1};
+  const PiecewiseCubic p = make_pchip(x, y);
+  double previous = p(0.0);
+  for (double t = 0.01; t <= 5.0; t += 0.01) {
+    EXPECT_GE(p(t), previous - 1e-12) << "t = " << t;
+    previous = p(t);
+  }
+  for (std::size_t i = 0; i < x.size(); ++i) EXPECT_NEAR(p(x[i]), y[i], 1e-12);
+}
+
+TEST(FillGaps, FillsInteriorGapsOnlyUnlessExtrapolating) {
+  const double nan = std::nan("");
+  std::vector<double> y = {nan, 1, 2, nan, 4, 5, nan};
+  EXPECT_EQ(fill_gaps(y, false), 1u);
+  EXPECT_NEAR(y[3], 3.0, 1e-12);
+  EXPECT_TRUE(std::isnan(y[0]) && std::isnan(y[6]));
+  EXPECT_EQ(fill_gaps(y, true), 2u);
+  EXPECT_NEAR(y[0], 0.0, 1e-12);
+  EXPECT_NEAR(y[6], 6.0, 1e-12);
+}
+
+TEST(FillGaps, LeavesAnAllMissingSeriesAlone) {
+  std::vector<double> y(4, std::nan(""));
+  EXPECT_EQ(fill_gaps(y, true), 0u);
+  EXPECT_TRUE(std::isnan(y[2]));
+}
+
+}  // namespace
+}  // namespace papilio
