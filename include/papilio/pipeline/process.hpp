@@ -1,0 +1,67 @@
+#pragma once
+// The paper's processing (Section 4.1-4.2) as one call: fill the gaps by the chosen method, then
+// Savitzky-Golay smoothing of every marker's finite runs. What `papilio process` runs.
+#include <array>
+#include <cstddef>
+#include <filesystem>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include <papilio/core/capture.hpp>
+#include <papilio/core/expected.hpp>
+#include <papilio/fill/options.hpp>
+#include <papilio/smooth/savgol.hpp>
+
+namespace papilio::pipeline {
+
+struct ProcessOptions {
+  fill::FillOptions fill;
+  smooth::SavgolOptions smooth;
+  bool smooth_enabled = true;  // CLI --no-smooth clears it
+  // Fails (usage) naming the CLI option at fault; smoothing options are checked only when enabled.
+  Status validate() const;
+};
+
+// Reads {"method": "paper", "step_m": 8, "sg_window": 19, "sg_order": 13} (every key optional)
+// over `base`. Fails naming the file: io (unreadable), bad_data (not JSON, not an object, a value of
+// the wrong type, an unknown key, which it names), usage (values that fail validate()).
+Expected<ProcessOptions> load_params(const std::filesystem::path& path, ProcessOptions base = {});
+// The same on text already read; `source` names it in messages.
+Expected<ProcessOptions> parse_params(std::string_view json_text, const std::string& source, ProcessOptions base = {});
+
+// Per marker: how many samples were missing, how each was filled, how many are still missing.
+struct MarkerSummary {
+  std::string name;
+  std::size_t missing_before = 0;
+  std::array<std::size_t, k_fill_method_count> filled{};  // indexed by FillMethod
+  std::size_t still_missing = 0;
+  std::size_t filled_by(FillMethod how) const { return filled[std::size_t(how)]; }
+};
+
+struct ProcessResult {
+  Capture capture;
+  std::vector<MarkerSummary> markers;
+  std::vector<std::string> notes;  // end gaps left missing, runs too short to smooth, fallbacks
+};
+
+// Fills and smooths `input`. Measured samples are never changed by the fill (smoothing then
+// smooths every finite run, measured and filled alike; the fill record is kept). The parameters
+// are recorded in capture.metadata ("method", "step_m", "sg_window", "sg_order", "smooth",
+// "extrapolate"). Fails: usage (invalid options), bad_data (no frames, smoothing window longer
+// than the capture -- suggesting --sg-window --, a thorax or wing marker missing in every frame).
+Expected<ProcessResult> process(Capture input, const ProcessOptions& options);
+
+// The fill methods that appear as columns of the summary (those that can fill a sample).
+std::vector<FillMethod> summary_fill_methods();
+
+// A plain-text table: marker, missing before, filled by each method, still missing; then notes.
+std::string format_summary(const ProcessResult& result);
+
+// {"parameters": {...}, "markers": [{"name", "missing_before", "filled": {"spline": n, ...},
+// "still_missing"}], "notes": [...]}.
+nlohmann::json summary_json(const ProcessResult& result, const ProcessOptions& options);
+
+}  // namespace papilio::pipeline

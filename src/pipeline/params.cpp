@@ -1,0 +1,60 @@
+// ProcessOptions: validation and the --params JSON file.
+#include <papilio/pipeline/process.hpp>
+
+#include <fmt/core.h>
+
+#include <papilio/core/atomic_file.hpp>
+
+namespace papilio::pipeline {
+namespace {
+
+constexpr std::string_view k_known_keys = "method, step_m, sg_window, sg_order";
+
+Expected<std::size_t> read_count(const nlohmann::json& value, const std::string& source, const std::string& key) {
+  if (!value.is_number_integer() || value.get<long long>() < 0)
+    return bad_data(fmt::format("{}: '{}' must be a non-negative integer (got {})", source, key, value.dump()));
+  return std::size_t(value.get<long long>());
+}
+
+Status apply_key(ProcessOptions& options, const std::string& key, const nlohmann::json& value,
+                 const std::string& source) {
+  if (key == "method") {
+    if (!value.is_string()) return bad_data(fmt::format("{}: 'method' must be a string (got {})", source, value.dump()));
+    options.fill.method = value.get<std::string>();
+  } else if (key == "step_m") {
+    PAPILIO_TRY(options.fill.step_m, read_count(value, source, key));
+  } else if (key == "sg_window") {
+    PAPILIO_TRY(options.smooth.window_frames, read_count(value, source, key));
+  } else if (key == "sg_order") {
+    PAPILIO_TRY(options.smooth.order, read_count(value, source, key));
+  } else {
+    return bad_data(fmt::format("{}: unknown key '{}' (known: {})", source, key, k_known_keys));
+  }
+  return {};
+}
+
+}  // namespace
+
+Status ProcessOptions::validate() const {
+  PAPILIO_CHECK(fill.validate());
+  if (smooth_enabled) PAPILIO_CHECK(smooth.validate());
+  return {};
+}
+
+Expected<ProcessOptions> parse_params(std::string_view json_text, const std::string& source, ProcessOptions base) {
+  const nlohmann::json doc = nlohmann::json::parse(json_text, nullptr, false);
+  if (doc.is_discarded()) return bad_data(fmt::format("{}: not valid JSON", source));
+  if (!doc.is_object())
+    return bad_data(fmt::format("{}: expected a JSON object with keys {}", source, k_known_keys));
+  for (const auto& [key, value] : doc.items()) PAPILIO_CHECK(apply_key(base, key, value, source));
+  if (Status valid = base.validate(); !valid)
+    return usage_error(fmt::format("{}: {}", source, valid.error().message));
+  return base;
+}
+
+Expected<ProcessOptions> load_params(const std::filesystem::path& path, ProcessOptions base) {
+  PAPILIO_TRY(const std::string text, read_file(path));
+  return parse_params(text, path.string(), std::move(base));
+}
+
+}  // namespace papilio::pipeline

@@ -1,0 +1,118 @@
+#include <papilio/pipeline/process.hpp>
+
+#include <algorithm>
+
+#include <fmt/core.h>
+
+#include <papilio/fill/registry.hpp>
+
+namespace papilio::pipeline {
+namespace {
+
+void record_parameters(Capture& capture, const ProcessOptions& options) {
+  capture.metadata["method"] = options.fill.method;
+  capture.metadata["step_m"] = std::to_string(options.fill.step_m);
+  capture.metadata["extrapolate"] = options.fill.extrapolate ? "true" : "false";
+  capture.metadata["smooth"] = options.smooth_enabled ? "savgol" : "none";
+  capture.metadata["sg_window"] = std::to_string(options.smooth.window_frames);
+  capture.metadata["sg_order"] = std::to_string(options.smooth.order);
+}
+
+std::vector<MarkerSummary> summarize(const Capture& before, const Capture& after) {
+  std::vector<MarkerSummary> summary(after.n_markers());
+  for (std::size_t m = 0; m < after.n_markers(); ++m) {
+    MarkerSummary& s = summary[m];
+    s.name = after.marker(m).name;
+    for (std::size_t f = 0; f < after.n_frames(); ++f) {
+      if (!before.is_missing(f, m)) continue;
+      ++s.missing_before;
+      if (after.is_missing(f, m)) ++s.still_missing;
+      else ++s.filled[std::size_t(after.fill(f, m))];
+    }
+  }
+  return summary;
+}
+
+Status check_window_fits(const Capture& capture, const ProcessOptions& options) {
+  if (capture.n_frames() == 0) return bad_data("the capture has no frames");
+  if (options.smooth_enabled && options.smooth.window_frames > capture.n_frames())
+    return bad_data(fmt::format("the {}-frame smoothing window is longer than the capture ({} frames); "
+                                "use a smaller --sg-window (or --no-smooth)",
+                                options.smooth.window_frames, capture.n_frames()));
+  return {};
+}
+
+}  // namespace
+
+Expected<ProcessResult> process(Capture input, const ProcessOptions& options) {
+  PAPILIO_CHECK(options.validate());
+  PAPILIO_CHECK(check_window_fits(input, options));
+  ProcessResult result{input, {}, {}};
+  PAPILIO_TRY(fill::FillReport report, fill::run_fill(result.capture, options.fill));
+  result.notes = std::move(report.notes);
+  if (options.smooth_enabled) PAPILIO_CHECK(smooth::smooth_capture(result.capture, options.smooth, result.notes));
+  result.markers = summarize(input, result.capture);
+  record_parameters(result.capture, options);
+  return result;
+}
+
+std::vector<FillMethod> summary_fill_methods() {
+  std::vector<FillMethod> methods;
+  for (int i = 0; i < k_fill_method_count; ++i) {
+    const auto how = FillMethod(i);
+    if (how != FillMethod::missing && !is_measured(how)) methods.push_back(how);
+  }
+  return methods;
+}
+
+namespace {
+
+// Columns: spline, symmetry and extrapolated always; other methods only when they filled something.
+std::vector<FillMethod> shown_methods(const ProcessResult& result) {
+  std::vector<FillMethod> shown;
+  for (FillMethod how : summary_fill_methods()) {
+    const bool always = how == FillMethod::spline || how == FillMethod::symmetry || how == FillMethod::extrapolated;
+    const bool used = std::any_of(result.markers.begin(), result.markers.end(),
+                                  [how](const MarkerSummary& s) { return s.filled_by(how) > 0; });
+    if (always || used) shown.push_back(how);
+  }
+  return shown;
+}
+
+}  // namespace
+
+std::string format_summary(const ProcessResult& result) {
+  const std::vector<FillMethod> shown = shown_methods(result);
+  std::size_t name_width = 6;
+  for (const MarkerSummary& s : result.markers) name_width = std::max(name_width, s.name.size());
+  std::string out = fmt::format("{:<{}}  {:>8}", "marker", name_width, "missing");
+  for (FillMethod how : shown) out += fmt::format("  {:>12}", to_string(how));
+  out += fmt::format("  {:>13}\n", "still missing");
+  for (const MarkerSummary& s : result.markers) {
+    out += fmt::format("{:<{}}  {:>8}", s.name, name_width, s.missing_before);
+    for (FillMethod how : shown) out += fmt::format("  {:>12}", s.filled_by(how));
+    out += fmt::format("  {:>13}\n", s.still_missing);
+  }
+  for (const std::string& note : result.notes) out += "note: " + note + "\n";
+  return out;
+}
+
+nlohmann::json summary_json(const ProcessResult& result, const ProcessOptions& options) {
+  nlohmann::json markers = nlohmann::json::array();
+  for (const MarkerSummary& s : result.markers) {
+    nlohmann::json filled = nlohmann::json::object();
+    for (FillMethod how : summary_fill_methods()) filled[std::string(to_string(how))] = s.filled_by(how);
+    markers.push_back({{"name", s.name}, {"missing_before", s.missing_before}, {"filled", filled},
+                       {"still_missing", s.still_missing}});
+  }
+  const nlohmann::json parameters = {{"method", options.fill.method},
+                                     {"step_m", options.fill.step_m},
+                                     {"extrapolate", options.fill.extrapolate},
+                                     {"smooth", options.smooth_enabled},
+                                     {"sg_window", options.smooth.window_frames},
+                                     {"sg_order", options.smooth.order}};
+  return {{"parameters", parameters}, {"frames", result.capture.n_frames()}, {"markers", markers},
+          {"notes", result.notes}};
+}
+
+}  // namespace papilio::pipeline
