@@ -1,0 +1,62 @@
+#pragma once
+// Reading and writing captures in every supported format. The format is chosen by
+// ReadOptions/WriteOptions::format, else by the file extension, else (unknown extension) by the
+// file's first line; see docs/formats.md for each format and io/format_registry.hpp for the table.
+#include <filesystem>
+#include <optional>
+#include <string>
+
+#include <papilio/core/capture.hpp>
+#include <papilio/core/expected.hpp>
+
+namespace papilio::io {
+
+// Role -> marker name chosen by the user (CLI flags or a JSON map file). A single right_wing /
+// left_wing names a merged or single wing marker; the dorsal/ventral pairs name a five-marker set.
+struct MarkerMap {
+  std::optional<std::string> thorax, right_wing, left_wing, right_wing_dorsal, right_wing_ventral,
+      left_wing_dorsal, left_wing_ventral;
+
+  // Reads {"thorax": "T", "right_wing": "RW", ...} (keys are role names, see core/marker.hpp;
+  // "right-wing" spellings are accepted too). Fails (bad_data / io) naming the file and the key.
+  static Expected<MarkerMap> from_json_file(const std::filesystem::path& path);
+
+  bool empty() const;
+  // The name given for a role, if any (Role::other -> none).
+  const std::optional<std::string>& get(Role role) const;
+  std::optional<std::string>& get(Role role);
+};
+
+struct ReadOptions {
+  std::optional<std::string> format;  // "txt", "tsv", "csv", "vicon", "trc" (later "c3d"); else by extension / first line
+  std::optional<double> rate_hz;      // overrides the file's rate; txt default 500 Hz
+  MarkerMap roles;                    // explicit roles; unnamed roles are guessed
+  bool guess_roles = true;
+  Status validate() const;            // rate finite and > 0, format known
+};
+
+// Reads a capture. Sets metadata["format"] and metadata["source"]; reader warnings and role
+// guesses go to Capture::warnings. For formats without an inline fill record (txt, tsv, trc,
+// vicon) a sidecar `PATH.fill.tsv` beside the file is loaded when present.
+// Fails: io (missing, directory, unreadable), bad_data (content; message names file and line),
+// usage (unknown format name, bad rate, a marker map naming an absent marker).
+// A marker with a thorax or wing role that is missing in every frame is an error naming it.
+Expected<Capture> read_capture(const std::filesystem::path& path, const ReadOptions& options = {});
+
+struct WriteOptions {
+  std::optional<std::string> format;  // else by the extension of the path
+  Status validate() const;
+};
+
+// Writes a capture atomically (never half-written). "-" writes to stdout (format then required
+// or txt). Formats without an inline fill record get the sidecar `PATH.fill.tsv` when any sample
+// is filled or has an error estimate (a stale sidecar from an earlier write is removed otherwise).
+// Fails: usage (unknown format), bad_data (the format cannot hold this capture, e.g. txt needs
+// exactly thorax/right_wing/left_wing), io.
+Status write_capture(const std::filesystem::path& path, const Capture& capture,
+                     const WriteOptions& options = {});
+
+// The sidecar path of a written capture: PATH + ".fill.tsv".
+std::filesystem::path fill_sidecar_path(const std::filesystem::path& path);
+
+}  // namespace papilio::io

@@ -1,0 +1,47 @@
+#pragma once
+// The table of capture formats: one row per format (name, extension, first-line sniffer, parser,
+// formatter). Adding a format (C3D) is adding one row in src/io/format_registry.cpp.
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <papilio/core/capture.hpp>
+#include <papilio/core/expected.hpp>
+
+namespace papilio::io {
+
+// Parses a whole file's bytes. `source` names the file in messages; `rate_hz` overrides the
+// file's own rate. The parser leaves roles to read_capture (except txt, whose columns fix them).
+using ParseFn = Expected<Capture> (*)(std::string_view bytes, const std::string& source,
+                                      std::optional<double> rate_hz);
+// Produces a whole file's bytes; fails (bad_data) when the format cannot hold the capture.
+using FormatFn = Expected<std::string> (*)(const Capture& capture);
+// True when the start of a file (its first bytes) looks like this format.
+using SniffFn = bool (*)(std::string_view head);
+
+struct FormatEntry {
+  std::string_view name;       // "txt", "tsv", "csv", "vicon", "trc", "c3d"
+  std::string_view extension;  // lower case, without dot; several formats may share one (csv)
+  std::string_view title;      // for messages: "papilio CSV (frame,time,<m>_x,...)"
+  SniffFn sniff;               // nullptr: never detected by content
+  ParseFn parse;
+  FormatFn format;
+  bool has_inline_fill;        // false: the fill record goes to the PATH.fill.tsv sidecar
+};
+
+std::span<const FormatEntry> format_table();
+const FormatEntry* find_format(std::string_view name);
+
+// Picks the reader: an explicit format (a name, or an extension shared by several formats which
+// the first line then decides), else the extension, else the content. Fails (usage for an unknown
+// name, bad_data naming what was expected when nothing matches).
+Expected<const FormatEntry*> choose_reader(const std::string& source, std::string_view extension,
+                                           std::string_view head,
+                                           const std::optional<std::string>& format);
+// Picks the writer: the explicit format, else the first row with the extension.
+Expected<const FormatEntry*> choose_writer(const std::string& target, std::string_view extension,
+                                           const std::optional<std::string>& format);
+
+}  // namespace papilio::io

@@ -1,0 +1,28 @@
+#pragma once
+// The dataset text format (../shared/data/butterfly-flights): one frame per line, 9 numbers in mm
+// separated by spaces or tabs (thorax x y z, right forewing x y z, left forewing x y z), no header,
+// NaN/nan for missing, '#' lines are comments, the last line may lack its newline.
+// papilio's own comments "# rate_hz: R" and "# thorax: NAME" (right_wing, left_wing) are read back.
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include <papilio/core/capture.hpp>
+#include <papilio/core/expected.hpp>
+
+namespace papilio::io {
+
+inline constexpr double k_txt_default_rate_hz = 500.0;
+
+// Parses a txt buffer. Rate: `rate_hz` if given, else a "# rate_hz:" comment, else 500 Hz.
+// Roles are fixed: thorax, right_wing, left_wing. Fails (bad_data) naming `source` and the line:
+// wrong column count, a non-numeric field, no data rows.
+Expected<Capture> parse_txt(std::string_view text, const std::string& source,
+                            std::optional<double> rate_hz = std::nullopt);
+
+// Formats exactly 9 columns (shortest round-trip doubles, "nan" for missing) after '#' comment
+// lines with the rate and marker names. Fails (bad_data) unless the capture has exactly three
+// markers with the roles thorax, right_wing and left_wing.
+Expected<std::string> format_txt(const Capture& capture);
+
+}  // namespace papilio::io

@@ -1,0 +1,165 @@
+#include <papilio/io/capture_io.hpp>
+
+#include <array>
+#include <cmath>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include <papilio/core/atomic_file.hpp>
+#include <papilio/io/fill_sidecar.hpp>
+#include <papilio/io/format_registry.hpp>
+#include <papilio/io/roles.hpp>
+
+#include "io/detail/text_scan.hpp"
+
+namespace papilio::io {
+namespace fs = std::filesystem;
+namespace {
+
+constexpr std::array<Role, 7> k_map_roles{Role::thorax, Role::right_wing, Role::left_wing, Role::right_wing_dorsal,
+                                          Role::right_wing_ventral, Role::left_wing_dorsal, Role::left_wing_ventral};
+
+std::string extension_of(const fs::path& path) {
+  std::string ext = path.extension().string();
+  if (!ext.empty() && ext.front() == '.') ext.erase(0, 1);
+  return detail::lower(ext);
+}
+
+bool is_fill_role(Role role) { return role != Role::other; }
+
+// A thorax or wing marker with no sample at all cannot be filled: an error naming it.
+Status check_role_markers_seen(const Capture& capture, const std::string& source) {
+  for (std::size_t m = 0; m < capture.n_markers(); ++m) {
+    const Marker& marker = capture.marker(m);
+    if (!is_fill_role(marker.role) || capture.missing_count(m) < capture.n_frames()) continue;
+    return bad_data(fmt::format("{}: marker '{}' ({}) is missing in every frame", source, marker.name,
+                                to_string(marker.role)));
+  }
+  return {};
+}
+
+void warn_all_missing_others(Capture& capture, const std::string& source) {
+  for (std::size_t m = 0; m < capture.n_markers(); ++m)
+    if (capture.marker(m).role == Role::other && capture.n_frames() > 0 &&
+        capture.missing_count(m) == capture.n_frames())
+      capture.warnings.push_back(fmt::format("{}: marker '{}' is missing in every frame", source, capture.marker(m).name));
+}
+
+void load_sidecar_if_present(const fs::path& path, Capture& capture) {
+  const fs::path sidecar = fill_sidecar_path(path);
+  std::error_code ec;
+  if (!fs::is_regular_file(sidecar, ec)) return;
+  auto text = read_file(sidecar);
+  if (!text) {
+    capture.warnings.push_back(text.error().message + "; fill record not loaded");
+    return;
+  }
+  if (auto status = apply_fill_sidecar(*text, sidecar.string(), capture); !status)
+    capture.warnings.push_back(status.error().message + "; fill record not loaded");
+}
+
+}  // namespace
+
+bool MarkerMap::empty() const {
+  for (Role role : k_map_roles)
+    if (get(role)) return false;
+  return true;
+}
+
+const std::optional<std::string>& MarkerMap::get(Role role) const {
+  static const std::optional<std::string> k_none;
+  switch (role) {
+    case Role::thorax: return thorax;
+    case Role::right_wing: return right_wing;
+    case Role::left_wing: return left_wing;
+    case Role::right_wing_dorsal: return right_wing_dorsal;
+    case Role::right_wing_ventral: return right_wing_ventral;
+    case Role::left_wing_dorsal: return left_wing_dorsal;
+    case Role::left_wing_ventral: return left_wing_ventral;
+    case Role::other: break;
+  }
+  return k_none;
+}
+
+std::optional<std::string>& MarkerMap::get(Role role) {
+  return const_cast<std::optional<std::string>&>(static_cast<const MarkerMap&>(*this).get(role));
+}
+
+Expected<MarkerMap> MarkerMap::from_json_file(const fs::path& path) {
+  PAPILIO_TRY(const std::string text, read_file(path));
+  nlohmann::json json = nlohmann::json::parse(text, nullptr, false);
+  if (json.is_discarded() || !json.is_object())
+    return bad_data(path.string() + ": not a JSON object like {\"thorax\": \"T\", \"right_wing\": \"RW\", ...}");
+  MarkerMap map;
+  for (const auto& [key, value] : json.items()) {
+    std::string role_name = detail::lower(key);
+    for (char& c : role_name) c = c == '-' ? '_' : c;
+    const auto role = role_from_string(role_name);
+    if (!role || *role == Role::other)
+      return bad_data(path.string() + ": unknown role key '" + key +
+                      "' (expected thorax, right_wing, left_wing, right_wing_dorsal, right_wing_ventral, "
+                      "left_wing_dorsal, left_wing_ventral)");
+    if (!value.is_string()) return bad_data(path.string() + ": role '" + key + "' must name a marker (a string)");
+    map.get(*role) = value.get<std::string>();
+  }
+  return map;
+}
+
+Status ReadOptions::validate() const {
+  if (rate_hz) PAPILIO_CHECK(validate_rate(*rate_hz, "--rate"));
+  if (format) {
+    bool known = false;
+    for (const FormatEntry& f : format_table()) known |= f.name == detail::lower(*format) || f.extension == detail::lower(*format);
+    if (!known) return usage_error("--format " + *format + ": unknown format");
+  }
+  return {};
+}
+
+Status WriteOptions::validate() const {
+  if (format && !find_format(detail::lower(*format))) return usage_error("--format " + *format + ": unknown format");
+  return {};
+}
+
+fs::path fill_sidecar_path(const fs::path& path) {
+  fs::path out = path;
+  out += ".fill.tsv";
+  return out;
+}
+
+Expected<Capture> read_capture(const fs::path& path, const ReadOptions& options) {
+  PAPILIO_CHECK(options.validate());
+  const std::string source = path.string();
+  PAPILIO_TRY(const std::string bytes, read_file(path));
+  if (bytes.empty()) return bad_data(source + ": empty file");
+  const std::string_view head = std::string_view(bytes).substr(0, 4096);
+  PAPILIO_TRY(const FormatEntry* format, choose_reader(source, extension_of(path), head, options.format));
+  PAPILIO_TRY(Capture capture, format->parse(bytes, source, options.rate_hz));
+  capture.metadata["format"] = std::string(format->name);
+  capture.metadata["source"] = source;
+  if (!format->has_inline_fill) load_sidecar_if_present(path, capture);
+  PAPILIO_CHECK(assign_roles(capture, options.roles, options.guess_roles));
+  PAPILIO_CHECK(check_role_markers_seen(capture, source));
+  warn_all_missing_others(capture, source);
+  return capture;
+}
+
+Status write_capture(const fs::path& path, const Capture& capture, const WriteOptions& options) {
+  PAPILIO_CHECK(options.validate());
+  const bool is_stdout = path == "-";
+  const std::optional<std::string> format_name = options.format ? options.format
+                                                 : is_stdout   ? std::optional<std::string>("txt")
+                                                               : std::nullopt;
+  PAPILIO_TRY(const FormatEntry* format, choose_writer(path.string(), extension_of(path), format_name));
+  auto content = format->format(capture);
+  if (!content) return bad_data(path.string() + ": " + content.error().message);
+  PAPILIO_CHECK(write_file_atomic(path, *content));
+  if (format->has_inline_fill || is_stdout) return {};
+  const fs::path sidecar = fill_sidecar_path(path);
+  if (!fill_record_is_trivial(capture)) return write_file_atomic(sidecar, format_fill_sidecar(capture));
+  std::error_code ec;
+  fs::remove(sidecar, ec);  // a stale record of an earlier write would be read back wrongly
+  return {};
+}
+
+}  // namespace papilio::io

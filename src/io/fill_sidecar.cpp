@@ -1,0 +1,131 @@
+#include <papilio/io/fill_sidecar.hpp>
+
+#include <cmath>
+#include <iterator>
+
+#include <fmt/format.h>
+
+#include "io/detail/text_scan.hpp"
+
+namespace papilio::io {
+namespace {
+
+// Column of each capture marker in the sidecar (nullopt: not in the sidecar).
+using ColumnMap = std::vector<std::optional<std::size_t>>;
+
+Expected<ColumnMap> map_header(const std::vector<std::string_view>& fields, const std::string& source,
+                               std::size_t line_number, Capture& capture) {
+  if (fields.empty() || detail::trim(fields[0]) != "frame" || fields.size() % 2 != 1)
+    return bad_data(fmt::format("{}: line {}: expected a header 'frame<TAB><marker>_fill<TAB><marker>_error_mm...'",
+                                source, line_number));
+  ColumnMap columns(capture.n_markers());
+  for (std::size_t c = 1; c + 1 < fields.size(); c += 2) {
+    const std::string_view fill = detail::trim(fields[c]);
+    if (fill.size() < 5 || fill.substr(fill.size() - 5) != "_fill")
+      return bad_data(fmt::format("{}: line {}: column {}: expected '<marker>_fill', found {}", source,
+                                  line_number, c + 1, detail::quote(fill)));
+    const std::string name(fill.substr(0, fill.size() - 5));
+    const auto marker = capture.find_name(name);
+    if (!marker) {
+      capture.warnings.push_back(source + ": marker '" + name + "' is not in the capture; its fill record is ignored");
+      continue;
+    }
+    columns[*marker] = c;
+  }
+  return columns;
+}
+
+Status apply_row(const std::vector<std::string_view>& fields, const ColumnMap& columns, std::size_t frame,
+                 const std::string& source, std::size_t line_number, Capture& capture, std::size_t& n_contradictions) {
+  for (std::size_t m = 0; m < columns.size(); ++m) {
+    if (!columns[m]) continue;
+    const std::size_t c = *columns[m];
+    const auto how = fill_method_from_string(detail::trim(fields[c]));
+    double error_mm = 0;
+    if (!how)
+      return bad_data(fmt::format("{}: line {}: column {}: unknown fill method {}", source, line_number, c + 1,
+                                  detail::quote(fields[c])));
+    if (!detail::parse_double(fields[c + 1], error_mm))
+      return bad_data(fmt::format("{}: line {}: column {}: not a number: {}", source, line_number, c + 2,
+                                  detail::quote(fields[c + 1])));
+    const bool is_nan = capture.is_missing(frame, m);
+    const bool says_missing = *how == FillMethod::missing;
+    if (is_nan != says_missing) ++n_contradictions;
+    capture.set_fill(frame, m, is_nan ? FillMethod::missing : (says_missing ? FillMethod::measured : *how));
+    capture.set_error_mm(frame, m, error_mm);
+  }
+  return {};
+}
+
+}  // namespace
+
+bool fill_record_is_trivial(const Capture& capture) {
+  for (std::size_t m = 0; m < capture.n_markers(); ++m)
+    for (std::size_t f = 0; f < capture.n_frames(); ++f) {
+      const FillMethod implied = capture.is_missing(f, m) ? FillMethod::missing : FillMethod::measured;
+      if (capture.fill(f, m) != implied || !std::isnan(capture.error_mm(f, m))) return false;
+    }
+  return true;
+}
+
+std::string format_fill_sidecar(const Capture& capture) {
+  fmt::memory_buffer out;
+  auto it = std::back_inserter(out);
+  fmt::format_to(it, "# papilio fill record: per frame (0-based) and marker, how the sample was made and its "
+                     "estimated error in mm (nan = not estimated)\nframe");
+  for (const Marker& marker : capture.markers()) fmt::format_to(it, "\t{}_fill\t{}_error_mm", marker.name, marker.name);
+  out.push_back('\n');
+  for (std::size_t f = 0; f < capture.n_frames(); ++f) {
+    fmt::format_to(it, "{}", f);
+    for (std::size_t m = 0; m < capture.n_markers(); ++m) {
+      const double e = capture.error_mm(f, m);
+      fmt::format_to(it, "\t{}\t", to_string(capture.fill(f, m)));
+      if (std::isnan(e)) out.append(std::string_view("nan"));
+      else fmt::format_to(it, "{}", e);
+    }
+    out.push_back('\n');
+  }
+  return std::string(out.data(), out.size());
+}
+
+Status apply_fill_sidecar(std::string_view text, const std::string& source, Capture& target) {
+  Capture capture = target;  // applied to a copy: a sidecar for another capture changes nothing
+  detail::LineCursor cursor(detail::strip_bom(text));
+  std::string_view line;
+  std::vector<std::string_view> fields;
+  std::optional<ColumnMap> columns;
+  std::size_t frame = 0, n_contradictions = 0;
+  while (cursor.next(line)) {
+    if (detail::trim(line).empty() || detail::trim(line).front() == '#') continue;
+    detail::split(line, '\t', fields);
+    if (!columns) {
+      PAPILIO_TRY(columns, map_header(fields, source, cursor.line_number(), capture));
+      continue;
+    }
+    if (frame >= capture.n_frames()) {
+      ++frame;
+      break;
+    }
+    if (fields.size() % 2 != 1 || fields.size() < 3)
+      return bad_data(fmt::format("{}: line {}: expected frame then fill/error pairs, found {} columns", source,
+                                  cursor.line_number(), fields.size()));
+    for (const auto& c : *columns)
+      if (c && *c + 1 >= fields.size())
+        return bad_data(fmt::format("{}: line {}: row has {} columns, header more", source, cursor.line_number(),
+                                    fields.size()));
+    PAPILIO_CHECK(apply_row(fields, *columns, frame, source, cursor.line_number(), capture, n_contradictions));
+    ++frame;
+  }
+  if (!columns || frame != capture.n_frames()) {
+    target.warnings.push_back(fmt::format("{}: fill record does not match the capture's {} frames; ignored", source,
+                                          capture.n_frames()));
+    return {};
+  }
+  if (n_contradictions > 0)
+    capture.warnings.push_back(fmt::format("{}: {} fill records contradicted the data (value vs missing); "
+                                           "the data wins", source, n_contradictions));
+  target = std::move(capture);
+  return {};
+}
+
+}  // namespace papilio::io
