@@ -1,0 +1,46 @@
+// papilio inspect FILE [--json OUT]: what a capture file holds.
+#include <iostream>
+#include <memory>
+
+#include <papilio/core/atomic_file.hpp>
+#include <papilio/io/capture_io.hpp>
+#include <papilio/io/inspect.hpp>
+
+#include "command.hpp"
+#include "input_options.hpp"
+
+namespace papilio::cli {
+namespace {
+
+struct InspectArgs {
+  std::string input;
+  std::optional<std::string> json_out;
+  InputOptions input_options;
+};
+
+Status run_inspect(const InspectArgs& args) {
+  PAPILIO_TRY(const io::ReadOptions options, to_read_options(args.input_options));
+  PAPILIO_TRY(const Capture capture, io::read_capture(args.input, options));
+  const io::CaptureSummary summary = io::summarize(capture);
+  print_warnings(summary.warnings);
+  if (!args.json_out) {
+    std::cout << io::to_text(summary);
+    return {};
+  }
+  (*args.json_out == "-" ? std::cerr : std::cout) << io::to_text(summary);
+  return write_file_atomic(*args.json_out, io::to_json(summary).dump(2) + "\n");
+}
+
+}  // namespace
+
+void add_inspect(CLI::App& app, Action& action) {
+  auto* sub = app.add_subcommand("inspect", "show what a capture file holds: format, rate, frames, markers, gaps");
+  auto args = std::make_shared<InspectArgs>();
+  sub->add_option("file", args->input, "capture file (txt, tsv, csv, trc, ...)")->required();
+  sub->add_option("--json", args->json_out, "also write the summary as JSON to OUT ('-' = stdout only)")
+      ->type_name("OUT");
+  add_input_options(sub, args->input_options);
+  on_select(sub, action, [args] { return run_inspect(*args); });
+}
+
+}  // namespace papilio::cli

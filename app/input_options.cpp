@@ -1,0 +1,56 @@
+#include "input_options.hpp"
+
+#include <array>
+#include <iostream>
+#include <utility>
+
+namespace papilio::cli {
+namespace {
+
+constexpr std::array<std::pair<const char*, Role>, 7> k_role_flags{{
+    {"--thorax", Role::thorax},
+    {"--right-wing", Role::right_wing},
+    {"--left-wing", Role::left_wing},
+    {"--right-wing-dorsal", Role::right_wing_dorsal},
+    {"--right-wing-ventral", Role::right_wing_ventral},
+    {"--left-wing-dorsal", Role::left_wing_dorsal},
+    {"--left-wing-ventral", Role::left_wing_ventral},
+}};
+
+}  // namespace
+
+void add_input_options(CLI::App* sub, InputOptions& options) {
+  sub->add_option("--format", options.format, "input format: txt, tsv, csv, vicon, trc, c3d (default: by extension)")
+      ->group("Input");
+  sub->add_option("--rate", options.rate_hz, "capture rate in Hz, overriding the file's (txt default 500)")
+      ->group("Input");
+  for (const auto& [flag, role] : k_role_flags)
+    sub->add_option(flag, options.roles.get(role), std::string("marker name with the role ") + std::string(to_string(role)))
+        ->type_name("NAME")
+        ->group("Marker roles");
+  sub->add_option("--markers-map", options.markers_map, "JSON file {\"thorax\": \"T\", \"right_wing\": \"RW\", ...}")
+      ->type_name("FILE")
+      ->group("Marker roles");
+  sub->add_flag("--no-guess-roles", options.no_guess, "do not guess roles from names or geometry")
+      ->group("Marker roles");
+}
+
+Expected<io::ReadOptions> to_read_options(const InputOptions& options) {
+  io::ReadOptions read;
+  read.format = options.format;
+  read.rate_hz = options.rate_hz;
+  read.guess_roles = !options.no_guess;
+  if (options.markers_map) {
+    PAPILIO_TRY(read.roles, io::MarkerMap::from_json_file(*options.markers_map));
+  }
+  for (const auto& [flag, role] : k_role_flags)
+    if (options.roles.get(role)) read.roles.get(role) = options.roles.get(role);
+  PAPILIO_CHECK(read.validate());
+  return read;
+}
+
+void print_warnings(const std::vector<std::string>& warnings) {
+  for (const std::string& w : warnings) std::cerr << "papilio: warning: " << w << '\n';
+}
+
+}  // namespace papilio::cli

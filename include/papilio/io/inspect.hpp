@@ -1,0 +1,44 @@
+#pragma once
+// `papilio inspect`: what a capture file holds (format, rate, frames, markers with roles, missing
+// samples and gaps, warnings), as a struct, JSON and text.
+#include <cstddef>
+#include <map>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include <papilio/core/capture.hpp>
+
+namespace papilio::io {
+
+struct MarkerSummary {
+  std::string name;
+  Role role = Role::other;
+  std::size_t missing_frames = 0;      // frames where the marker is NaN
+  std::size_t gaps = 0;                // maximal runs of missing frames
+  std::size_t longest_gap_frames = 0;  // 0 when there is no gap
+};
+
+struct CaptureSummary {
+  std::string format;  // metadata["format"]
+  std::string source;
+  std::string units;   // units in the file ("mm" when the format has no unit field); data are mm
+  double rate_hz = 0;
+  std::size_t frames = 0;  // frames really present
+  double duration_s = 0;
+  std::vector<MarkerSummary> markers;
+  std::map<std::string, std::string> metadata;  // everything else the reader recorded (C3D processor...)
+  std::vector<std::string> warnings;
+};
+
+MarkerSummary summarize_marker(const Capture& capture, std::size_t marker);
+CaptureSummary summarize(const Capture& capture);
+
+// Keys: format, source, units, rate_hz, frames, duration_s, markers [{name, role, missing_frames,
+// gaps, longest_gap_frames}], metadata {...}, warnings [...].
+nlohmann::json to_json(const CaptureSummary& summary);
+// Human-readable, several lines (no warnings: the CLI prints those on stderr).
+std::string to_text(const CaptureSummary& summary);
+
+}  // namespace papilio::io

@@ -1,0 +1,73 @@
+#include <papilio/io/inspect.hpp>
+
+#include <iterator>
+
+#include <fmt/format.h>
+
+namespace papilio::io {
+
+MarkerSummary summarize_marker(const Capture& capture, std::size_t marker) {
+  MarkerSummary s{capture.marker(marker).name, capture.marker(marker).role};
+  std::size_t run = 0;
+  for (std::size_t f = 0; f <= capture.n_frames(); ++f) {
+    if (f < capture.n_frames() && capture.is_missing(f, marker)) {
+      ++run;
+      ++s.missing_frames;
+      continue;
+    }
+    if (run > 0) ++s.gaps;
+    s.longest_gap_frames = std::max(s.longest_gap_frames, run);
+    run = 0;
+  }
+  return s;
+}
+
+CaptureSummary summarize(const Capture& capture) {
+  CaptureSummary s;
+  s.metadata = capture.metadata;
+  const auto take = [&](const std::string& key, const std::string& fallback) {
+    auto it = s.metadata.find(key);
+    if (it == s.metadata.end()) return fallback;
+    std::string value = it->second;
+    s.metadata.erase(it);
+    return value;
+  };
+  s.format = take("format", "unknown");
+  s.source = take("source", "");
+  s.units = take("units", "mm");
+  s.rate_hz = capture.rate_hz();
+  s.frames = capture.n_frames();
+  s.duration_s = capture.duration_s();
+  for (std::size_t m = 0; m < capture.n_markers(); ++m) s.markers.push_back(summarize_marker(capture, m));
+  s.warnings = capture.warnings;
+  return s;
+}
+
+nlohmann::json to_json(const CaptureSummary& s) {
+  nlohmann::json markers = nlohmann::json::array();
+  for (const MarkerSummary& m : s.markers)
+    markers.push_back({{"name", m.name}, {"role", std::string(to_string(m.role))}, {"missing_frames", m.missing_frames},
+                       {"gaps", m.gaps}, {"longest_gap_frames", m.longest_gap_frames}});
+  return {{"format", s.format}, {"source", s.source},     {"units", s.units},       {"rate_hz", s.rate_hz},
+          {"frames", s.frames}, {"duration_s", s.duration_s}, {"markers", markers}, {"metadata", s.metadata},
+          {"warnings", s.warnings}};
+}
+
+std::string to_text(const CaptureSummary& s) {
+  fmt::memory_buffer out;
+  auto it = std::back_inserter(out);
+  fmt::format_to(it, "{}: {} format, {} Hz, {} frames ({:.3f} s), units {} (read as mm)\n", s.source, s.format,
+                 s.rate_hz, s.frames, s.duration_s, s.units);
+  for (const auto& [key, value] : s.metadata) fmt::format_to(it, "  {}: {}\n", key, value);
+  fmt::format_to(it, "{} markers:\n", s.markers.size());
+  std::size_t width = 4;
+  for (const MarkerSummary& m : s.markers) width = std::max(width, m.name.size());
+  fmt::format_to(it, "  {:<{}}  {:<18}  {:>7}  {:>5}  {:>11}\n", "name", width, "role", "missing", "gaps",
+                 "longest gap");
+  for (const MarkerSummary& m : s.markers)
+    fmt::format_to(it, "  {:<{}}  {:<18}  {:>7}  {:>5}  {:>11}\n", m.name, width, to_string(m.role), m.missing_frames,
+                   m.gaps, m.longest_gap_frames);
+  return std::string(out.data(), out.size());
+}
+
+}  // namespace papilio::io
