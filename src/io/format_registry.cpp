@@ -2,7 +2,11 @@
 
 #include <array>
 
+#include <papilio/io/papilio_csv.hpp>
+#include <papilio/io/qtm_tsv.hpp>
+#include <papilio/io/trc_format.hpp>
 #include <papilio/io/txt_format.hpp>
+#include <papilio/io/vicon_csv.hpp>
 
 #include "io/detail/text_scan.hpp"
 
@@ -10,9 +14,17 @@ namespace papilio::io {
 namespace {
 
 // One row per format. The first row with an extension is that extension's writer.
-const std::array<FormatEntry, 1> k_formats{{
+// C3D: {"c3d", "c3d", "C3D", &looks_like_c3d, &parse_c3d, &format_c3d, true}.
+const std::array<FormatEntry, 5> k_formats{{
     {"txt", "txt", "dataset text (9 columns: thorax, right wing, left wing)", nullptr, &parse_txt, &format_txt,
      false},
+    {"tsv", "tsv", "Qualisys QTM TSV (NO_OF_FRAMES ... MARKER_NAMES)", &looks_like_qtm_tsv, &parse_qtm_tsv,
+     &format_qtm_tsv, false},
+    {"csv", "csv", "papilio CSV (first line 'frame,time,<m>_x,<m>_y,<m>_z,<m>_fill,<m>_error_mm,...')",
+     &looks_like_papilio_csv, &parse_papilio_csv, &format_papilio_csv, true},
+    {"vicon", "csv", "Vicon Nexus CSV (first line 'Trajectories')", &looks_like_vicon_csv, &parse_vicon_csv,
+     &format_vicon_csv, false},
+    {"trc", "trc", "TRC (first line 'PathFileType 4 ...')", &looks_like_trc, &parse_trc, &format_trc, false},
 }};
 
 std::string expected_list(std::string_view extension) {

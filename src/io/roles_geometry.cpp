@@ -46,10 +46,11 @@ double mean_height_difference(const Capture& capture, std::size_t a, std::size_t
   return sum;
 }
 
+// Markers without a role that are seen at least once (a never-seen marker gets no guessed role).
 std::vector<std::size_t> free_markers(const Capture& capture) {
   std::vector<std::size_t> out;
   for (std::size_t m = 0; m < capture.n_markers(); ++m)
-    if (capture.marker(m).role == Role::other) out.push_back(m);
+    if (capture.marker(m).role == Role::other && capture.missing_count(m) < capture.n_frames()) out.push_back(m);
   return out;
 }
 
