@@ -89,6 +89,7 @@ class Analyzer {
   bool resolvable(const char* what, const Estimate& e);
   void euler(const char* what, const std::vector<double>& series, Spectrum& spectrum,
              std::optional<double>& raw, std::optional<double>& refined);
+  void refine_undulation(Estimate& und);
   void wingbeats();
   void asymmetry();
   void usage_notes();
@@ -135,7 +136,8 @@ bool Analyzer::resolvable(const char* what, const Estimate& e) {
 
 void Analyzer::frequencies() {
   const Estimate beta = estimate(m_k.beta_deg, m_k.rate_hz, m_options.flapping_min_hz);
-  const Estimate und = estimate(m_k.undulation_mm, m_k.rate_hz, m_options.flapping_min_hz);
+  Estimate und = estimate(m_k.undulation_mm, m_k.rate_hz, m_options.flapping_min_hz);
+  refine_undulation(und);
   m_out.spectra.beta = beta.spectrum;
   m_out.spectra.undulation = und.spectrum;
   if (resolvable("flapping", beta)) {
@@ -159,6 +161,17 @@ void Analyzer::frequencies() {
   euler("roll", m_k.roll_deg, m_out.spectra.roll, raw.roll, refined.roll);
 }
 
+// Refits the undulation on the raw vertical position with the polynomial trend and the sine
+// together, so the trend cannot absorb part of the oscillation.
+void Analyzer::refine_undulation(Estimate& und) {
+  m_out.undulation_refined_mm.assign(m_k.n_frames, k_nan);
+  if (!und.peak) return;
+  const auto vertical = std::span<const double>(m_k.vertical_mm).subspan(und.run.first, und.run.count);
+  und.fit = refine_peak(vertical, m_k.rate_hz, *und.peak, 2, m_options.kinematics.trend_degree);
+  for (std::size_t i = 0; i < und.run.count; ++i)
+    m_out.undulation_refined_mm[und.run.first + i] = vertical[i] - und.fit->baseline[i];
+}
+
 void Analyzer::euler(const char* what, const std::vector<double>& series, Spectrum& spectrum,
                      std::optional<double>& raw, std::optional<double>& refined) {
   const Estimate e = estimate(series, m_k.rate_hz, m_options.euler_min_hz);
@@ -172,8 +185,10 @@ void Analyzer::euler(const char* what, const std::vector<double>& series, Spectr
 }
 
 void Analyzer::wingbeats() {
-  const RunSpan run = longest_run({&m_k.beta_deg, &m_k.speed_m_s, &m_k.undulation_mm}, m_k.n_frames);
-  m_m.wingbeats = segment_wingbeats(m_k, run.first, run.count, *m_m.flapping_frequency_refined_hz);
+  const std::vector<double>& undulation = m_out.undulation_refined_mm;
+  const RunSpan run = longest_run({&m_k.beta_deg, &m_k.speed_m_s, &undulation}, m_k.n_frames);
+  m_m.wingbeats = segment_wingbeats(m_k, run.first, run.count, *m_m.flapping_frequency_refined_hz,
+                                    undulation);
   if (m_m.wingbeats.empty()) {
     note("no complete wingbeat found: per-wingbeat numbers not available");
     return;
@@ -197,7 +212,7 @@ void Analyzer::asymmetry() {
   const double f = *m_m.flapping_frequency_refined_hz;
   const SineFit right = fit_sine(sub(m_k.right_elevation_deg), m_k.rate_hz, f);
   const SineFit left = fit_sine(sub(m_k.left_elevation_deg), m_k.rate_hz, f);
-  m_m.wing_phase_lag_deg = wrap_deg((right.phase_rad - left.phase_rad) * 180.0 / std::numbers::pi);
+  m_m.wing_phase_lag_deg = wrap_deg((left.phase_rad - right.phase_rad) * 180.0 / std::numbers::pi);
 }
 
 void Analyzer::usage_notes() {

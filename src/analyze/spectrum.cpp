@@ -57,47 +57,61 @@ std::optional<Peak> find_peak(const Spectrum& spectrum, double min_hz) {
   return best;
 }
 
+static void design_row(Eigen::VectorXd& row, std::size_t i, std::size_t n, double w, int n_harmonics,
+                int trend_degree) {
+  const double u = n > 1 ? 2.0 * double(i) / double(n - 1) - 1.0 : 0.0;
+  double p = 1.0;
+  for (int d = 0; d <= trend_degree; ++d, p *= u) row[d] = p;
+  for (int h = 1; h <= n_harmonics; ++h) {
+    row[trend_degree + 2 * h - 1] = std::cos(w * h * double(i));
+    row[trend_degree + 2 * h] = std::sin(w * h * double(i));
+  }
+}
+
 SineFit fit_sine(std::span<const double> series, double rate_hz, double frequency_hz,
-                 int n_harmonics) {
-  // Normal equations of the linear model; the constant absorbs the mean.
-  const int n_params = 1 + 2 * n_harmonics;
+                 int n_harmonics, int trend_degree) {
+  // Normal equations of the linear model; the baseline absorbs the mean.
+  const int n_params = 1 + trend_degree + 2 * n_harmonics;
+  const std::size_t n = series.size();
   Eigen::MatrixXd ata = Eigen::MatrixXd::Zero(n_params, n_params);
   Eigen::VectorXd atb = Eigen::VectorXd::Zero(n_params);
   Eigen::VectorXd row(n_params);
   double sum = 0.0;
   const double w = 2.0 * std::numbers::pi * frequency_hz / rate_hz;
-  for (std::size_t i = 0; i < series.size(); ++i) {
-    row[0] = 1.0;
-    for (int h = 1; h <= n_harmonics; ++h) {
-      row[2 * h - 1] = std::cos(w * h * double(i));
-      row[2 * h] = std::sin(w * h * double(i));
-    }
+  for (std::size_t i = 0; i < n; ++i) {
+    design_row(row, i, n, w, n_harmonics, trend_degree);
     ata.selfadjointView<Eigen::Lower>().rankUpdate(row);
     atb += row * series[i];
     sum += series[i];
   }
   SineFit fit;
   fit.frequency_hz = frequency_hz;
-  if (series.size() < std::size_t(n_params)) return fit;
+  if (n < std::size_t(n_params)) return fit;
   ata = ata.selfadjointView<Eigen::Lower>();
   const Eigen::VectorXd p = ata.ldlt().solve(atb);
+  const int k = trend_degree + 1;
   fit.offset = p[0];
-  fit.amplitude = std::hypot(p[1], p[2]);
-  fit.phase_rad = std::atan2(p[2], p[1]);
+  fit.amplitude = std::hypot(p[k], p[k + 1]);
+  fit.phase_rad = std::atan2(p[k + 1], p[k]);
   // Explained sum of squares beyond the mean-only model.
-  fit.explained = p.dot(atb) - sum * sum / double(series.size());
+  fit.explained = p.dot(atb) - sum * sum / double(n);
+  fit.baseline.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    design_row(row, i, n, w, n_harmonics, trend_degree);
+    fit.baseline[i] = row.head(k).dot(p.head(k));
+  }
   return fit;
 }
 
 SineFit refine_peak(std::span<const double> series, double rate_hz, const Peak& peak,
-                    int n_harmonics) {
+                    int n_harmonics, int trend_degree) {
   const double bin_hz = rate_hz / double(series.size());
   const double lo = std::max(peak.frequency_hz - bin_hz, 0.25 * bin_hz);
   const double hi = peak.frequency_hz + bin_hz;
   constexpr int k_grid = 40;
-  SineFit best = fit_sine(series, rate_hz, peak.frequency_hz, n_harmonics);
+  SineFit best = fit_sine(series, rate_hz, peak.frequency_hz, n_harmonics, trend_degree);
   for (int g = 0; g <= k_grid; ++g) {
-    const SineFit fit = fit_sine(series, rate_hz, lo + (hi - lo) * g / k_grid, n_harmonics);
+    const SineFit fit = fit_sine(series, rate_hz, lo + (hi - lo) * g / k_grid, n_harmonics, trend_degree);
     if (fit.explained > best.explained) best = fit;
   }
   // Golden-section search on the grid cell around the best grid point.
@@ -106,11 +120,11 @@ SineFit refine_peak(std::span<const double> series, double rate_hz, const Peak& 
   const double phi = (std::sqrt(5.0) - 1.0) / 2.0;
   for (int it = 0; it < 40; ++it) {
     const double c = b - phi * (b - a), d = a + phi * (b - a);
-    if (fit_sine(series, rate_hz, c, n_harmonics).explained >
-        fit_sine(series, rate_hz, d, n_harmonics).explained) b = d;
+    if (fit_sine(series, rate_hz, c, n_harmonics, trend_degree).explained >
+        fit_sine(series, rate_hz, d, n_harmonics, trend_degree).explained) b = d;
     else a = c;
   }
-  const SineFit polished = fit_sine(series, rate_hz, 0.5 * (a + b), n_harmonics);
+  const SineFit polished = fit_sine(series, rate_hz, 0.5 * (a + b), n_harmonics, trend_degree);
   return polished.explained >= best.explained ? polished : best;
 }
 

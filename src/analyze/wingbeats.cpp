@@ -97,12 +97,13 @@ double stroke_plane_angle_deg(const Vector3d& downstroke_chord_mm, const Vector3
 }
 
 std::vector<Wingbeat> segment_wingbeats(const Kinematics& k, std::size_t first, std::size_t count,
-                                        double frequency_hz) {
+                                        double frequency_hz, std::span<const double> undulation_mm) {
   std::vector<Wingbeat> beats;
-  if (!(frequency_hz > 0.0) || first + count > k.n_frames) return beats;
+  if (!(frequency_hz > 0.0) || first + count > k.n_frames || undulation_mm.size() != k.n_frames)
+    return beats;
   auto sub = [&](const std::vector<double>& v) { return std::span<const double>(v).subspan(first, count); };
   const Run run{sub(k.beta_deg), sub(k.right_elevation_deg), sub(k.left_elevation_deg),
-                sub(k.speed_m_s), sub(k.undulation_mm)};
+                sub(k.speed_m_s), undulation_mm.subspan(first, count)};
   const double period_frames = k.rate_hz / frequency_hz;
   const auto half = std::max<std::size_t>(1, std::size_t(0.3 * period_frames));
   const std::vector<std::size_t> lows = minima(run.beta, half);

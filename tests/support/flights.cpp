@@ -46,10 +46,12 @@ Capture SyntheticFlight::build() const {
                              undulation_mm * std::sin(2 * k_pi * undulation_hz * t + rad(undulation_phase_deg))) * z;
     const double cycles = flapping_hz * t;
     const double e_r = rad(elevation_deg(cycles, mean_elevation_deg, right_amplitude_deg, downstroke_fraction));
-    const double e_l = rad(elevation_deg(cycles - left_phase_lag_deg / 360.0, mean_elevation_deg,
+    const double e_l = rad(elevation_deg(cycles - left_phase_lag_deg / 360.0,
+                                         mean_elevation_deg + left_elevation_offset_deg,
                                          left_amplitude_deg, downstroke_fraction));
-    const Vector3d w_r = wing_length_mm * (std::cos(e_r) * right + std::sin(e_r) * q);
-    const Vector3d w_l = wing_length_mm * (-std::cos(e_l) * right + std::sin(e_l) * q);
+    const Eigen::AngleAxisd roll(rad(roll_deg), h);
+    const Vector3d w_r = roll * (wing_length_mm * (std::cos(e_r) * right + std::sin(e_r) * q));
+    const Vector3d w_l = roll * (wing_length_mm * (-std::cos(e_l) * right + std::sin(e_l) * q));
     c.set_position(i, 0, thorax, FillMethod::measured);
     c.set_position(i, 1, thorax + w_r, FillMethod::measured);
     c.set_position(i, 2, thorax + w_l, FillMethod::measured);

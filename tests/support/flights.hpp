@@ -25,6 +25,8 @@ struct SyntheticFlight {
   double right_amplitude_deg = 70.0;   // A_R (half peak-to-trough of e_R)
   double left_amplitude_deg = 70.0;    // A_L
   double left_phase_lag_deg = 0.0;     // left wing's cycle lags the right one by this much
+  double left_elevation_offset_deg = 0.0;  // left mean elevation = mean + offset
+  double roll_deg = 0.0;               // both wings rotated about the heading by this angle
   double downstroke_fraction = 0.5;
   double stroke_plane_deg = 90.0;
   double wing_length_mm = 40.0;

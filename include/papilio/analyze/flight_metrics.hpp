@@ -48,8 +48,9 @@ struct FlightMetrics {
   // papilio's estimates of the same quantities.
   std::optional<double> flapping_frequency_refined_hz;    // least-squares sine fit, sub-bin
   std::optional<double> flapping_amplitude_refined_deg;   // mean per-wingbeat peak-to-trough of beta
-  std::optional<double> undulation_frequency_refined_hz;  // sub-bin
+  std::optional<double> undulation_frequency_refined_hz;  // sub-bin, sine and trend fitted jointly
   std::optional<double> undulation_amplitude_refined_mm;  // mean per-wingbeat half peak-to-trough
+                                                          // about the jointly fitted trend
 
   std::optional<Range> pitch_range_deg, yaw_range_deg, roll_range_deg;
   FrequencySet dominant_frequency_hz;          // raw bins (Figure 11)
@@ -62,7 +63,8 @@ struct FlightMetrics {
   std::optional<double> right_elevation_mean_deg, left_elevation_mean_deg;
   std::optional<double> elevation_asymmetry_deg;  // mean of e_R - e_L
   std::optional<double> amplitude_asymmetry_deg;  // mean over beats of right - left amplitude
-  std::optional<double> wing_phase_lag_deg;       // phase of e_R minus e_L at the flapping frequency
+  std::optional<double> wing_phase_lag_deg;       // phase of e_L minus e_R at the flapping frequency
+                                                  // (> 0: the left wing lags the right)
 
   // How much of the capture each estimate used (frames without a missing marker it needs).
   std::map<std::string, std::size_t> frames_used;  // thorax, beta, euler (of N, N, N - m)
@@ -78,6 +80,9 @@ struct FlightAnalysis {
   FlightMetrics metrics;
   Kinematics kinematics;
   FlightSpectra spectra;
+  // Vertical position minus the trend fitted jointly with the undulation sine (N frames; NaN
+  // outside the run used, or all NaN when the frequency is not resolvable).
+  std::vector<double> undulation_refined_mm;
 };
 
 // Analyses one capture. `file` is recorded (and its "flightNN" number parsed) and prefixes the

@@ -29,18 +29,21 @@ struct Peak {
 };
 std::optional<Peak> find_peak(const Spectrum& spectrum, double min_hz);
 
-// Least-squares fit of a sine and its harmonics at one fundamental frequency f:
-//   x(t) ~ c + sum_{h=1..n_harmonics} a_h cos(2 pi h f t) + b_h sin(2 pi h f t);
-// amplitude and phase are those of the fundamental (h = 1).
+// Least-squares fit of a sine and its harmonics at one fundamental frequency f on a polynomial
+// baseline of degree `trend_degree` (0 = a constant):
+//   x(t) ~ sum_{d=0..D} c_d u^d + sum_{h=1..n_harmonics} a_h cos(2 pi h f t) + b_h sin(2 pi h f t),
+// u = the sample index mapped to [-1, 1]. Amplitude and phase are those of the fundamental.
+// Fitting the trend jointly keeps a polynomial from absorbing part of the oscillation.
 struct SineFit {
   double frequency_hz = 0.0;
   double amplitude = 0.0;   // sqrt(a^2 + b^2), in the series' unit
   double phase_rad = 0.0;   // x ~ c + amplitude * cos(2 pi f t - phase_rad), t = index / rate
-  double offset = 0.0;      // c
+  double offset = 0.0;      // c_0
+  std::vector<double> baseline;  // c_0 + c_1 u + ... at every sample
   double explained = 0.0;   // sum of squares explained by the sine (the objective maximised)
 };
 SineFit fit_sine(std::span<const double> series, double rate_hz, double frequency_hz,
-                 int n_harmonics = 1);
+                 int n_harmonics = 1, int trend_degree = 0);
 
 // Sub-bin frequency of a peak: the fundamental within one bin of the raw peak that maximises the
 // explained variance of fit_sine with `n_harmonics` (a fine grid, then golden-section search).
@@ -48,6 +51,6 @@ SineFit fit_sine(std::span<const double> series, double rate_hz, double frequenc
 // harmonics keep a non-sinusoidal stroke (beta, pitch) from pulling the estimate. Its error does
 // not depend on where f falls between bins. Precondition: as amplitude_spectrum.
 SineFit refine_peak(std::span<const double> series, double rate_hz, const Peak& peak,
-                    int n_harmonics = 2);
+                    int n_harmonics = 2, int trend_degree = 0);
 
 }  // namespace papilio::analyze

@@ -2,6 +2,7 @@
 // Per-wingbeat segmentation of the flapping angle (beyond the paper; docs/kinematics.md).
 #include <cstddef>
 #include <map>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -26,11 +27,12 @@ struct Wingbeat {
 };
 
 // Segments beta over frames [first, first + count), which must be free of NaN in beta, wing
-// elevations and thorax. `frequency_hz` (the refined flapping frequency) sets the search window
-// for the minima (+-0.3 period). Returns the complete wingbeats only (none when fewer than two
-// minima are found).
+// elevations, speed and `undulation_mm` (N values: the vertical oscillation to measure per beat).
+// `frequency_hz` (the refined flapping frequency) sets the search window for the minima
+// (+-0.3 period). Returns the complete wingbeats only (none when fewer than two minima are found).
 std::vector<Wingbeat> segment_wingbeats(const Kinematics& kinematics, std::size_t first,
-                                        std::size_t count, double frequency_hz);
+                                        std::size_t count, double frequency_hz,
+                                        std::span<const double> undulation_mm);
 
 // Stroke plane angle of one downstroke, in degrees: d is the mean over both wings of the wing
 // vector (wing - thorax) at the bottom of the stroke minus at its top, h the horizontal direction
