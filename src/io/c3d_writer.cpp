@@ -43,7 +43,8 @@ float residual_word(const Capture& c, std::size_t f, std::size_t m, double scale
   if (c.is_missing(f, m)) return -1.0f;
   const FillMethod how = c.fill(f, m);
   if (how == FillMethod::measured || how == FillMethod::missing) {
-    const double r = c.has_quality() ? c.residual(f, m) : 0.0f;
+    if (!c.has_quality()) return 0.0f;
+    const double r = c.residual(f, m);
     if (!(r >= 0)) return 0.0f;
     const long byte = std::clamp(std::lround(r / scale), 0L, 255L);
     return float(((c.camera_mask(f, m) & 0x7f) << 8) | byte);
