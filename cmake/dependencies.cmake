@@ -29,3 +29,8 @@ endif()
 if(PAPILIO_BUILD_BENCH)
   find_package(benchmark REQUIRED)
 endif()
+
+# tinygltf (libtinygltf-dev): the independent glTF reader of the export tests.
+if(PAPILIO_BUILD_TESTS)
+  find_package(TinyGLTF REQUIRED)
+endif()

@@ -7,7 +7,7 @@ file(GLOB_RECURSE papilio_test_sources CONFIGURE_DEPENDS
 add_executable(papilio_tests ${papilio_test_sources})
 target_include_directories(papilio_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(papilio_tests PRIVATE papilio::papilio GTest::gtest_main GTest::gmock
-                      papilio_warnings papilio_sanitizers papilio_xgboost)
+                      papilio_warnings papilio_sanitizers papilio_xgboost TinyGLTF::TinyGLTF)
 get_filename_component(papilio_shared_dir "${PROJECT_SOURCE_DIR}/../shared" ABSOLUTE)
 set(PAPILIO_SHARED_DIR "${papilio_shared_dir}" CACHE PATH "The shared/ folder with the reference data")
 target_compile_definitions(papilio_tests PRIVATE
