@@ -34,3 +34,7 @@ endif()
 if(PAPILIO_BUILD_TESTS)
   find_package(TinyGLTF REQUIRED)
 endif()
+
+# The report stage's tools: node + web/node_modules (esbuild, three, uPlot) bundled and embedded,
+# and gnuplot (gnuplot-nox) for `papilio plot`.
+include(${CMAKE_CURRENT_LIST_DIR}/report.cmake)

@@ -18,3 +18,6 @@ add_dependencies(papilio_tests papilio)
 
 include(GoogleTest)
 gtest_discover_tests(papilio_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+
+# Browser (headless Chromium) and glTF-validator tests of the report stage.
+add_subdirectory(browser)

@@ -13,8 +13,8 @@ struct FlappingFlight {
   double rate_hz = 500.0;
   double speed_mm_s = 1200.0;
   double flap_hz = 10.5;
-  double elevation_mean_deg = 10.0;
-  double elevation_amp_deg = 60.0;
+  double elevation_mean_deg = 40.0;
+  double elevation_amp_deg = 38.0;  // beta stays in (0, 180): 180 - 2 e
   double undulation_mm = 3.0;
   double wing_mm = 40.0;
   double sweep_mm = 6.0;  // markers behind the thorax along -X (so the wing chord matters)

@@ -1,0 +1,67 @@
+#include <papilio/report/html_report.hpp>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "support/paths.hpp"
+#include "support/report_fixture.hpp"
+
+namespace papilio::report {
+namespace {
+
+nlohmann::json data_of(const std::string& html) {
+  const std::string open = "<script type=\"application/json\" id=\"papilio-data\">";
+  const std::size_t a = html.find(open) + open.size();
+  return nlohmann::json::parse(html.substr(a, html.find("</script>", a) - a));
+}
+
+TEST(ReportHtml, IsSelfContained) {
+  const auto f = test::make_report_fixture();
+  const std::string html = render_html(f.processed, &f.raw, f.extras);
+  EXPECT_EQ(html.find("<script src"), std::string::npos);  // no external script
+  EXPECT_EQ(html.find("<link"), std::string::npos);        // no external stylesheet
+  EXPECT_EQ(html.find("@import"), std::string::npos);
+  EXPECT_EQ(html.find("url(http"), std::string::npos);
+  EXPECT_NE(html.find("<style>"), std::string::npos);
+  EXPECT_GT(html.size(), 300000u);  // three.js and uPlot are inlined
+}
+
+TEST(ReportHtml, EmbedsRawAndProcessedWithFillCodes) {
+  const auto f = test::make_report_fixture();
+  const auto data = data_of(render_html(f.processed, &f.raw, f.extras));
+  ASSERT_EQ(data["markers"].size(), 3u);
+  const auto& right = data["markers"][1];
+  EXPECT_EQ(right["fill"][105], int(FillMethod::symmetry));
+  EXPECT_TRUE(right["raw"][3 * 105].is_null());
+  EXPECT_FALSE(right["processed"][3 * 105].is_null());
+  EXPECT_EQ(right["fill_counts"][int(FillMethod::symmetry)], 20);
+  EXPECT_EQ(data["rig"]["n_frames"], 250);
+  EXPECT_EQ(data["figures"].size(), 6u);
+}
+
+TEST(ReportHtml, PositionsAreYUp) {
+  const auto f = test::make_report_fixture();
+  const auto data = data_of(render_html(f.processed, nullptr, f.extras));
+  const Eigen::Vector3d p = f.processed.position(7, 0);
+  EXPECT_NEAR(data["markers"][0]["processed"][22].get<double>(), p.z(), 1e-3);
+  EXPECT_TRUE(data["markers"][0]["raw"].is_null());
+}
+
+TEST(ReportHtml, WithoutAWingSetWarnsAndHasNoRig) {
+  Capture c(10, {{"a", Role::other}}, 100.0);
+  for (std::size_t i = 0; i < 10; ++i) c.set_position(i, 0, Eigen::Vector3d(double(i), 0, 0), FillMethod::measured);
+  const auto data = data_of(render_html(c, nullptr, {}));
+  EXPECT_TRUE(data["rig"].is_null());
+  EXPECT_NE(data["warnings"][0].get<std::string>().find("thorax"), std::string::npos);
+}
+
+TEST(ReportHtml, WriteFailsOnAMissingFolder) {
+  const auto f = test::make_report_fixture();
+  test::TempDir dir;
+  auto status = write_html(dir / "no/such/report.html", f.processed, nullptr, f.extras);
+  ASSERT_FALSE(status);
+  EXPECT_EQ(status.error().code, ErrorCode::io);
+}
+
+}  // namespace
+}  // namespace papilio::report

@@ -1,0 +1,28 @@
+// The flight's Table 2 row (paper Section 6) and the fill summary (samples per FillMethod).
+import { el } from './data.js';
+import { fillColors } from './colors.js';
+
+export function buildTable2(container, data) {
+  const t = data.table2;
+  if (!t || !t.columns.length) {
+    container.append(el('p', { class: 'note' }, 'No flight characteristics were computed for this capture.'));
+    return;
+  }
+  const head = el('tr', {}, ...t.columns.map((c) => el('th', {}, c)));
+  const row = el('tr', {}, ...t.values.map((v) => el('td', {}, v)));
+  container.append(el('table', { class: 'table2' }, el('thead', {}, head), el('tbody', {}, row)));
+  if (t.note) container.append(el('p', { class: 'note' }, t.note));
+}
+
+export function buildFillSummary(container, data) {
+  const methods = data.fill_methods;
+  const used = methods.map((_, k) => data.markers.some((m) => m.fill_counts[k] > 0));
+  const head = el('tr', {}, el('th', {}, 'marker'), el('th', {}, 'role'),
+    ...methods.filter((_, k) => used[k]).map((name, k0) => {
+      const k = methods.indexOf(name);
+      return el('th', {}, el('span', { class: 'swatch', style: `background:${fillColors[k]}` }), ' ' + name);
+    }));
+  const rows = data.markers.map((m) => el('tr', {}, el('td', {}, m.name), el('td', {}, m.role),
+    ...methods.map((_, k) => k).filter((k) => used[k]).map((k) => el('td', {}, String(m.fill_counts[k])))));
+  container.append(el('table', { class: 'fill' }, el('thead', {}, head), el('tbody', {}, ...rows)));
+}
