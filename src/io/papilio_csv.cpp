@@ -117,7 +117,7 @@ Expected<Capture> parse_papilio_csv(std::string_view text, const std::string& so
   } else {
     PAPILIO_TRY(rate, rate_from_times(records.time_s, source));
   }
-  PAPILIO_CHECK(validate_rate(rate, source));
+  PAPILIO_CHECK(detail::check_file_rate(rate, source));
   Capture capture = builder.finish(rate, source);
   apply_records(records, capture);
   return capture;

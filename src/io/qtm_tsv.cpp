@@ -108,7 +108,7 @@ Expected<double> header_rate(const QtmHeader& header, const std::string& source,
   const auto it = header.values.find("FREQUENCY");
   if (it == header.values.end() || !detail::parse_double(it->second, rate))
     return bad_data(source + ": no valid FREQUENCY line; give --rate");
-  PAPILIO_CHECK(validate_rate(rate, source + ": FREQUENCY"));
+  PAPILIO_CHECK(detail::check_file_rate(rate, source + ": FREQUENCY"));
   return rate;
 }
 

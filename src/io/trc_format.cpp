@@ -147,7 +147,7 @@ Expected<Capture> parse_trc(std::string_view text, const std::string& source, st
   const auto units = header.values.count("Units") ? header.values.at("Units") : std::string("mm");
   builder.scale(unit_scale_to_mm(units, source, warnings));
   PAPILIO_TRY(const double rate, choose_rate(header, source, rate_hz));
-  PAPILIO_CHECK(validate_rate(rate, source));
+  PAPILIO_CHECK(detail::check_file_rate(rate, source));
   Capture capture = builder.finish(rate, source);
   if (n_ignored > 0)
     warnings.push_back(fmt::format("{}: {} values beyond the {} markers were ignored", source, n_ignored, capture.n_markers()));

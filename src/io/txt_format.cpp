@@ -90,7 +90,7 @@ Expected<Capture> parse_txt(std::string_view text, const std::string& source, st
   if (builder.n_frames() == 0)
     return bad_data(source + ": no data rows (empty file?); expected lines of 9 numbers");
   const double rate = rate_hz.value_or(header.rate_hz.value_or(k_txt_default_rate_hz));
-  PAPILIO_CHECK(validate_rate(rate, source));
+  PAPILIO_CHECK(detail::check_file_rate(rate, source));
   Capture capture = builder.finish(rate, source);
   for (std::size_t i = 0; i < 3; ++i) capture.marker(i).name = header.names[i];
   return capture;

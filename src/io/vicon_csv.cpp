@@ -95,7 +95,7 @@ Expected<Capture> parse_vicon_csv(std::string_view text, const std::string& sour
   if (builder.n_frames() == 0) return bad_data(source + ": no frames in the Trajectories section");
   builder.scale(scale);
   const double rate = rate_hz.value_or(file_rate);
-  PAPILIO_CHECK(validate_rate(rate, source));
+  PAPILIO_CHECK(detail::check_file_rate(rate, source));
   Capture capture = builder.finish(rate, source);
   capture.metadata["units"] = scale == 1.0 ? "mm" : scale == 10.0 ? "cm" : "m";
   return capture;

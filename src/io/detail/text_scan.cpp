@@ -91,6 +91,11 @@ bool parse_size(std::string_view field, std::size_t& value) {
   return result.ec == std::errc() && result.ptr == end;
 }
 
+Status check_file_rate(double rate_hz, const std::string& source) {
+  if (std::isfinite(rate_hz) && rate_hz > 0) return {};
+  return bad_data(source + ": rate must be a finite number of Hz above 0, got " + std::to_string(rate_hz));
+}
+
 std::string lower(std::string_view s) {
   std::string out(s);
   for (char& c : out)

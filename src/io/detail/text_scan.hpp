@@ -6,6 +6,8 @@
 #include <string_view>
 #include <vector>
 
+#include <papilio/core/expected.hpp>
+
 namespace papilio::io::detail {
 
 // Walks a text buffer line by line. Lines are returned without their "\n" / "\r\n"; `line_number`
@@ -45,6 +47,9 @@ void split_whitespace(std::string_view line, std::vector<std::string_view>& fiel
 bool parse_double(std::string_view field, double& value);
 // Whole-field unsigned integer.
 bool parse_size(std::string_view field, std::size_t& value);
+
+// A rate read from a file: bad_data (not usage) when it is not a finite number above 0.
+Status check_file_rate(double rate_hz, const std::string& source);
 
 // Lower-cased copy (ASCII).
 std::string lower(std::string_view s);

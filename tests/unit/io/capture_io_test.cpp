@@ -85,7 +85,9 @@ TEST(CaptureIo, RoleMarkerMissingEverywhereIsAnErrorNamingIt) {
   write_text(dir / "a.txt", "1 2 3 nan nan nan 7 8 9\n1 2 3 nan nan nan 7 8 9\n");
   const auto c = read_capture(dir / "a.txt");
   ASSERT_FALSE(c);
-  EXPECT_EQ(c.error().message, (dir / "a.txt").string() + ": marker 'right_wing' (right_wing) is missing in every frame");
+  std::string expected = (dir / "a.txt").string();
+  expected += ": marker 'right_wing' (right_wing) is missing in every frame";
+  EXPECT_EQ(c.error().message, expected);
 }
 
 TEST(CaptureIo, BadRateOptionIsUsage) {
@@ -118,6 +120,29 @@ TEST(CaptureIo, WriterNeverLeavesAPartialFileOnFailure) {
   ASSERT_FALSE(status);
   EXPECT_EQ(status.error().code, ErrorCode::bad_data);
   EXPECT_FALSE(std::filesystem::exists(dir / "five.txt"));
+}
+
+}  // namespace
+}  // namespace papilio::io
+
+namespace papilio::io {
+namespace {
+
+TEST(CaptureIo, SharedFlightRoundTripsBitExactThroughEveryWriter) {
+  const auto flight = read_capture(test::shared_path("data/butterfly-flights/flight06.txt"));
+  ASSERT_TRUE(flight);
+  for (const char* name : {"out.txt", "out.tsv", "out.csv", "out.trc", "out.vicon.csv"}) {
+    TempDir dir;
+    WriteOptions options;
+    if (std::string(name) == "out.vicon.csv") options.format = "vicon";
+    ASSERT_TRUE(write_capture(dir / name, *flight, options)) << name;
+    const auto back = read_capture(dir / name);
+    ASSERT_TRUE(back) << name << ": " << back.error().message;
+    EXPECT_EQ(test::max_abs_difference(*flight, *back), 0.0) << name;
+    EXPECT_EQ(back->missing_count(1), 11u) << name;
+    EXPECT_EQ(back->find_role(Role::right_wing), 1u) << name;
+    EXPECT_EQ(back->rate_hz(), 500.0) << name;
+  }
 }
 
 }  // namespace

@@ -111,3 +111,16 @@ TEST(TxtFormat, Flight06RightWingMissingInItsLastElevenFrames) {
 
 }  // namespace
 }  // namespace papilio::io
+
+namespace papilio::io {
+namespace {
+
+TEST(TxtFormat, BadRateInTheFileIsBadData) {
+  const auto c = parse_txt("# rate_hz: -1\n1 2 3 4 5 6 7 8 9\n", "a.txt");
+  ASSERT_FALSE(c);
+  EXPECT_EQ(c.error().code, ErrorCode::bad_data);
+  EXPECT_NE(c.error().message.find("a.txt: rate must be"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace papilio::io
