@@ -234,4 +234,14 @@ Expected<Capture> parse_c3d(std::span<const std::byte> bytes, const std::string&
   return capture;
 }
 
+Expected<Capture> parse_c3d_file(std::string_view bytes, const std::string& source, std::optional<double> rate_hz) {
+  auto capture = parse_c3d(std::as_bytes(std::span<const char>(bytes.data(), bytes.size())), source);
+  if (capture && rate_hz) capture->set_rate_hz(*rate_hz);
+  return capture;
+}
+
+bool sniff_c3d(std::string_view head) {
+  return head.size() >= 2 && std::uint8_t(head[0]) >= 1 && std::uint8_t(head[0]) < 0x20 && std::uint8_t(head[1]) == 0x50;
+}
+
 }  // namespace papilio::io

@@ -2,6 +2,7 @@
 
 #include <array>
 
+#include <papilio/io/c3d.hpp>
 #include <papilio/io/txt_format.hpp>
 
 #include "io/detail/text_scan.hpp"
@@ -10,9 +11,10 @@ namespace papilio::io {
 namespace {
 
 // One row per format. The first row with an extension is that extension's writer.
-const std::array<FormatEntry, 1> k_formats{{
+const std::array<FormatEntry, 2> k_formats{{
     {"txt", "txt", "dataset text (9 columns: thorax, right wing, left wing)", nullptr, &parse_txt, &format_txt,
      false},
+    {"c3d", "c3d", "C3D (binary motion capture, c3d.org)", &sniff_c3d, &parse_c3d_file, &encode_c3d, true},
 }};
 
 std::string expected_list(std::string_view extension) {

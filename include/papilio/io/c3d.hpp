@@ -4,8 +4,10 @@
 // writer of Intel float files that keeps papilio's fill record in a PAPILIO parameter group.
 // Format details, quirks handled and the PAPILIO group layout: docs/c3d.md.
 #include <cstddef>
+#include <optional>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <papilio/core/capture.hpp>
@@ -53,5 +55,11 @@ Expected<Capture> parse_c3d(std::span<const std::byte> bytes, const std::string&
 // cannot be stored: more than 65535 markers, names over 255 characters, or a fill record with
 // too many runs for the parameter section.
 Expected<std::string> encode_c3d(const Capture& capture);
+
+// Format-table adapters (io/format_registry.hpp): parse_c3d on a file's bytes with `rate_hz`
+// overriding POINT:RATE; the sniffer accepts a first byte 1..31 (the parameter block) followed by
+// the 0x50 key, which no text format starts with.
+Expected<Capture> parse_c3d_file(std::string_view bytes, const std::string& source, std::optional<double> rate_hz);
+bool sniff_c3d(std::string_view head);
 
 }  // namespace papilio::io
