@@ -5,6 +5,7 @@
 #include <papilio/io/papilio_csv.hpp>
 #include <papilio/io/qtm_tsv.hpp>
 #include <papilio/io/trc_format.hpp>
+#include <papilio/io/c3d.hpp>
 #include <papilio/io/txt_format.hpp>
 #include <papilio/io/vicon_csv.hpp>
 
@@ -25,6 +26,8 @@ const std::array<FormatEntry, 5> k_formats{{
     {"vicon", "csv", "Vicon Nexus CSV (first line 'Trajectories')", &looks_like_vicon_csv, &parse_vicon_csv,
      &format_vicon_csv, false},
     {"trc", "trc", "TRC (first line 'PathFileType 4 ...')", &looks_like_trc, &parse_trc, &format_trc, false},
+const std::array<FormatEntry, 2> k_formats{{
+    {"c3d", "c3d", "C3D (binary motion capture, c3d.org)", &sniff_c3d, &parse_c3d_file, &encode_c3d, true},
 }};
 
 std::string expected_list(std::string_view extension) {
