@@ -1,0 +1,85 @@
+// papilio process IN -o OUT: the paper's processing (Section 4.1-4.2): fill the gaps, smooth, write,
+// and print per marker what was missing, how it was filled and what is still missing.
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include <papilio/core/atomic_file.hpp>
+#include <papilio/fill/registry.hpp>
+#include <papilio/io/capture_io.hpp>
+#include <papilio/pipeline/process.hpp>
+
+#include "command.hpp"
+#include "input_options.hpp"
+
+namespace papilio::cli {
+namespace {
+
+struct ProcessArgs {
+  std::string input;
+  std::string output;
+  std::optional<std::string> method, params, json_out;
+  std::optional<std::size_t> step_m, sg_window, sg_order;
+  bool no_smooth = false;
+  bool extrapolate = false;
+  InputOptions input_options;
+};
+
+// Defaults, then --params FILE, then the explicit flags.
+Expected<pipeline::ProcessOptions> process_options(const ProcessArgs& args) {
+  pipeline::ProcessOptions options;
+  if (args.params) {
+    PAPILIO_TRY(options, pipeline::load_params(*args.params));
+  }
+  if (args.method) options.fill.method = *args.method;
+  if (args.step_m) options.fill.step_m = *args.step_m;
+  if (args.sg_window) options.smooth.window_frames = *args.sg_window;
+  if (args.sg_order) options.smooth.order = *args.sg_order;
+  options.smooth_enabled = !args.no_smooth;
+  options.fill.extrapolate = args.extrapolate;
+  PAPILIO_CHECK(options.validate());
+  return options;
+}
+
+Status run_process(const ProcessArgs& args) {
+  PAPILIO_CHECK(check_not_same_file(args.input, args.output));
+  if (args.json_out && *args.json_out != "-") PAPILIO_CHECK(check_not_same_file(args.input, *args.json_out));
+  PAPILIO_TRY(const pipeline::ProcessOptions options, process_options(args));
+  PAPILIO_TRY(const io::ReadOptions read_options, to_read_options(args.input_options));
+  PAPILIO_TRY(Capture capture, io::read_capture(args.input, read_options));
+  print_warnings(capture.warnings);
+  PAPILIO_TRY(const pipeline::ProcessResult result, pipeline::process(std::move(capture), options));
+  PAPILIO_CHECK(io::write_capture(args.output, result.capture));
+  const bool json_to_stdout = args.json_out && *args.json_out == "-";
+  (json_to_stdout ? std::cerr : std::cout) << pipeline::format_summary(result);
+  if (args.json_out)
+    PAPILIO_CHECK(write_file_atomic(*args.json_out, pipeline::summary_json(result, options).dump(2) + "\n"));
+  return {};
+}
+
+}  // namespace
+
+void add_process(CLI::App& app, Action& action) {
+  auto* sub = app.add_subcommand("process", "fill the gaps and smooth a capture (the paper's Section 4)");
+  auto args = std::make_shared<ProcessArgs>();
+  sub->add_option("input", args->input, "capture file to process")->required();
+  sub->add_option("-o,--output", args->output, "processed capture (format by extension)")->required();
+  sub->add_option("--method", args->method, "fill method: " + fill::fill_method_names() + " (default paper)")
+      ->type_name("NAME");
+  sub->add_option("--step-m", args->step_m, "m: body axis r_t(i+m) - r_t(i), frames (default 8)")->type_name("M");
+  sub->add_option("--sg-window", args->sg_window, "n: Savitzky-Golay window, odd, frames (default 19)")
+      ->type_name("N");
+  sub->add_option("--sg-order", args->sg_order, "k: Savitzky-Golay polynomial order, < n (default 13)")
+      ->type_name("K");
+  sub->add_flag("--no-smooth", args->no_smooth, "skip the Savitzky-Golay smoothing");
+  sub->add_flag("--extrapolate", args->extrapolate, "also fill before the first / after the last known frame");
+  sub->add_option("--params", args->params, "JSON {\"method\", \"step_m\", \"sg_window\", \"sg_order\"}; flags override it")
+      ->type_name("FILE");
+  sub->add_option("--json", args->json_out, "also write the summary as JSON to OUT ('-' = stdout only)")
+      ->type_name("OUT");
+  add_input_options(sub, args->input_options);
+  on_select(sub, action, [args] { return run_process(*args); });
+}
+
+}  // namespace papilio::cli

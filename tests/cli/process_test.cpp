@@ -1,0 +1,128 @@
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <papilio/io/capture_io.hpp>
+
+#include "support/cli.hpp"
+#include "support/mirror_flight.hpp"
+#include "support/paths.hpp"
+
+namespace papilio::test {
+namespace {
+
+bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+
+// A 300-frame mirrored flight with interior gaps and a left-wing + right-wing gap at the start.
+std::string write_gappy_flight(const TempDir& dir, std::size_t n_frames = 300) {
+  Capture c = mirrored_flight({.n_frames = n_frames});
+  cut(c, 2, 0, 6);
+  cut(c, 1, 0, 6);
+  cut(c, 2, 50, 30);
+  cut(c, 1, 120, 20);
+  const std::string path = (dir / "gappy.txt").string();
+  if (!io::write_capture(path, c)) throw std::runtime_error("cannot write the fixture");
+  return path;
+}
+
+TEST(CliProcess, FillsASharedFlightAndPrintsTheSummary) {
+  TempDir dir;
+  const std::string out = (dir / "out.txt").string();
+  const CliResult r = run_papilio({"process", shared_path("data/butterfly-flights/flight06.txt").string(), "-o", out});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(contains(r.out, "symmetry")) << r.out;
+  EXPECT_TRUE(contains(r.out, "still missing")) << r.out;
+  const auto processed = io::read_capture(out);
+  ASSERT_TRUE(processed) << processed.error().message;
+  EXPECT_EQ(processed->n_frames(), 179u);
+  EXPECT_EQ(processed->missing_count(1), 0u);  // right wing mirrored from the left in frames 168-178
+  EXPECT_EQ(processed->fill(170, 1), FillMethod::symmetry);
+}
+
+TEST(CliProcess, JsonOnStdoutCountsEachFillMethod) {
+  TempDir dir;
+  const std::string in = write_gappy_flight(dir);
+  const CliResult r = run_papilio({"process", in, "-o", (dir / "out.txt").string(), "--json", "-"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto json = nlohmann::json::parse(r.out);  // nothing else on stdout
+  EXPECT_EQ(json["parameters"]["method"], "paper");
+  EXPECT_EQ(json["parameters"]["step_m"], 8);
+  EXPECT_EQ(json["markers"][2]["missing_before"], 36);
+  EXPECT_EQ(json["markers"][2]["filled"]["symmetry"], 30);
+  EXPECT_EQ(json["markers"][2]["still_missing"], 6);  // both wings missing at the start
+  EXPECT_TRUE(contains(r.err, "still missing"));       // the table went to stderr
+}
+
+TEST(CliProcess, ExtrapolateFillsTheEndGaps) {
+  TempDir dir;
+  const std::string in = write_gappy_flight(dir);
+  const CliResult r = run_papilio({"process", in, "-o", (dir / "out.txt").string(), "--extrapolate", "--json", "-"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto json = nlohmann::json::parse(r.out);
+  EXPECT_EQ(json["markers"][2]["filled"]["extrapolated"], 6);
+  EXPECT_EQ(json["markers"][2]["still_missing"], 0);
+}
+
+TEST(CliProcess, ParamsFileIsReadAndFlagsOverrideIt) {
+  TempDir dir;
+  const std::string in = write_gappy_flight(dir);
+  write_text(dir / "p.json", R"({"method": "spline", "step_m": 5, "sg_window": 21, "sg_order": 4})");
+  const CliResult r = run_papilio({"process", in, "-o", (dir / "out.txt").string(), "--params",
+                                   (dir / "p.json").string(), "--sg-order", "3", "--json", "-"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto json = nlohmann::json::parse(r.out);
+  EXPECT_EQ(json["parameters"]["method"], "spline");
+  EXPECT_EQ(json["parameters"]["sg_window"], 21);
+  EXPECT_EQ(json["parameters"]["sg_order"], 3);
+  EXPECT_EQ(json["markers"][2]["filled"]["symmetry"], 0);
+}
+
+TEST(CliProcess, UnknownParamsKeyExitsOneNamingIt) {
+  TempDir dir;
+  const std::string in = write_gappy_flight(dir);
+  write_text(dir / "p.json", R"({"window": 21})");
+  const CliResult r = run_papilio({"process", in, "-o", (dir / "out.txt").string(), "--params", (dir / "p.json").string()});
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_TRUE(contains(r.err, "unknown key 'window'")) << r.err;
+}
+
+TEST(CliProcess, OutputEqualToInputIsAUsageError) {
+  TempDir dir;
+  const std::string in = write_gappy_flight(dir);
+  const std::string before = read_text(in);
+  const CliResult r = run_papilio({"process", in, "-o", in});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(read_text(in), before);
+}
+
+TEST(CliProcess, InvalidSmoothingOptionsExitTwoNamingTheOption) {
+  TempDir dir;
+  const std::string in = write_gappy_flight(dir), out = (dir / "out.txt").string();
+  const CliResult even = run_papilio({"process", in, "-o", out, "--sg-window", "18"});
+  EXPECT_EQ(even.exit_code, 2);
+  EXPECT_TRUE(contains(even.err, "--sg-window")) << even.err;
+  const CliResult order = run_papilio({"process", in, "-o", out, "--sg-window", "9", "--sg-order", "9"});
+  EXPECT_EQ(order.exit_code, 2);
+  EXPECT_TRUE(contains(order.err, "--sg-order")) << order.err;
+  EXPECT_EQ(run_papilio({"process", in, "-o", out, "--method", "magic"}).exit_code, 2);
+  EXPECT_FALSE(std::filesystem::exists(out));
+}
+
+TEST(CliProcess, WindowLongerThanTheCaptureExitsOneSuggestingSgWindow) {
+  TempDir dir;
+  const std::string in = write_gappy_flight(dir, 15), out = (dir / "out.txt").string();
+  const CliResult r = run_papilio({"process", in, "-o", out});
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_TRUE(contains(r.err, "--sg-window")) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(out));
+}
+
+TEST(CliProcess, EmptyInputExitsOne) {
+  TempDir dir;
+  write_text(dir / "empty.txt", "");
+  const CliResult r = run_papilio({"process", (dir / "empty.txt").string(), "-o", (dir / "out.txt").string()});
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_TRUE(contains(r.err, "empty.txt")) << r.err;
+}
+
+}  // namespace
+}  // namespace papilio::test
