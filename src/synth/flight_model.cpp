@@ -14,13 +14,13 @@ constexpr double k_deg = k_pi / 180.0;
 
 // Centre of the flapping angle range: [92.5 - A/2, 92.5 + A/2] stays inside (0, 180) for A <= 170.
 constexpr double k_flap_mid_deg = 92.5;
-constexpr double k_chi_mid_deg = 100;          // in-body-plane direction of the wing (fitted by eye
-constexpr double k_chi_cos_deg = 45;           // to flights 5, 7 and 11: 145 deg at the top, 55 at
-constexpr double k_chi_sin_deg = -25;          // the bottom, 75 mid-downstroke, 125 mid-upstroke)
+// Sweep of the wing out of the plane perpendicular to the body axis (negative = backwards),
+// fitted by eye to flights 5, 7 and 11: -55 deg at the top of the stroke, +10 at the bottom, 0
+// mid-downstroke and -45 mid-upstroke (the wing tip's loop).
+constexpr double k_sweep_mid_deg = -22.5;
+constexpr double k_sweep_cos_deg = -32.5;
+constexpr double k_sweep_sin_deg = 22.5;
 constexpr double k_bending_fraction = 0.0375;  // thorax-to-wing distance varies +-3.75 % at 2f
-constexpr double k_pitch_mean_deg = 6.8;       // paper: pitch between -19.1 and 32.7 deg
-constexpr double k_pitch_amplitude_deg = 25.9;
-constexpr double k_pitch_phase_rad = 0.6;      // pitch leads the stroke slightly
 constexpr double k_undulation_phase_rad = 0.3; // body rises during the downstroke
 constexpr double k_speed_modulation = 0.15;    // forward speed varies +-15 % within a beat
 
@@ -41,25 +41,30 @@ double uniform(std::mt19937_64& rng, double lo, double hi) {
   return std::uniform_real_distribution<double>(lo, hi)(rng);
 }
 
-// R_world_body for yaw psi about +Z, pitch theta nose-up, roll phi about the body axis.
-Eigen::Matrix3d body_rotation(double psi, double theta, double phi) {
-  return (Eigen::AngleAxisd(psi, Eigen::Vector3d::UnitZ()) *
-          Eigen::AngleAxisd(-theta, Eigen::Vector3d::UnitY()) *
-          Eigen::AngleAxisd(phi, Eigen::Vector3d::UnitX())).toRotationMatrix();
+// R_world_body: body x along the thorax velocity (so body pitch follows the undulation, at the
+// flapping frequency), y to the left and horizontal before the roll phi about x.
+Eigen::Matrix3d body_rotation(const Eigen::Vector3d& velocity, double phi) {
+  const Eigen::Vector3d x = velocity.normalized();
+  const Eigen::Vector3d y0 = Eigen::Vector3d::UnitZ().cross(x).normalized();
+  const Eigen::Vector3d z0 = x.cross(y0);
+  Eigen::Matrix3d R;
+  R.col(0) = x;
+  R.col(1) = std::cos(phi) * y0 + std::sin(phi) * z0;
+  R.col(2) = -std::sin(phi) * y0 + std::cos(phi) * z0;
+  return R;
 }
 
-// Wing vector in the body frame (x forward, y left, z up); side = +1 left, -1 right. The wing
-// leaves the body plane at gamma, which makes the flapping angle exactly 2 gamma for mirrored
-// wings; within the body plane it points at chi from the forward axis towards up: back and up at
-// the top of the stroke, lateral at the bottom, further back on the upstroke than on the
-// downstroke (the loop of the real flights).
+// Wing vector in the body frame (x forward, y left, z up); side = +1 left, -1 right. Seen along
+// the body axis the wing stands at elevation e above the body's horizontal, so the flapping angle
+// 180 - e_R - e_L about the body axis is 92.5 - A/2 cos(2 pi phase) for equal wings; the wing
+// also sweeps fore and aft by s (the loop of the real flights).
 Eigen::Vector3d wing_in_body(const SynthOptions& o, const WingStroke& w, double phase_cycles, double side) {
   const double alpha = 2 * k_pi * phase_cycles;
-  const double gamma = (k_flap_mid_deg / 2 - w.amplitude_deg / 4 * std::cos(alpha)) * k_deg;
-  const double chi = (k_chi_mid_deg + k_chi_cos_deg * std::cos(alpha) + k_chi_sin_deg * std::sin(alpha)) * k_deg;
+  const double elevation = (90 - k_flap_mid_deg / 2 + w.amplitude_deg / 4 * std::cos(alpha)) * k_deg;
+  const double sweep = (k_sweep_mid_deg + k_sweep_cos_deg * std::cos(alpha) + k_sweep_sin_deg * std::sin(alpha)) * k_deg;
   const double radius = o.wing_distance_mm * (1 + k_bending_fraction * std::sin(2 * alpha));
-  return radius * Eigen::Vector3d(std::cos(gamma) * std::cos(chi), side * std::sin(gamma),
-                                  std::cos(gamma) * std::sin(chi));
+  return radius * Eigen::Vector3d(std::sin(sweep), side * std::cos(sweep) * std::cos(elevation),
+                                  std::cos(sweep) * std::sin(elevation));
 }
 
 // Dorsal normal: perpendicular to the wing vector and the body axis, pointing up at mid-stroke.
@@ -108,9 +113,8 @@ FlightTruth build_flight(const SynthOptions& o, const FlightParams& p, std::size
   for (auto* v : {&f.thorax, &f.right, &f.left, &f.right_normal, &f.left_normal}) v->resize(n_frames);
   f.right_phase_cycles.resize(n_frames);
   f.left_phase_cycles.resize(n_frames);
-  f.pitch_min_deg = k_pitch_mean_deg + k_pitch_amplitude_deg;
-  f.pitch_max_deg = k_pitch_mean_deg - k_pitch_amplitude_deg;
   const double dt_s = 1.0 / o.rate_hz;
+  const double omega_rad_s = 2 * k_pi * o.flap_frequency_hz;
   Eigen::Vector3d path_mm = p.start_mm;
   for (std::size_t i = 0; i < n_frames; ++i) {
     const double t_s = double(i) * dt_s;
@@ -118,13 +122,16 @@ FlightTruth build_flight(const SynthOptions& o, const FlightParams& p, std::size
     const double alpha = 2 * k_pi * phase;
     const double psi = p.heading0_rad + p.turn_rate_rad_s * t_s +
                        p.yaw_amplitude_rad * std::sin(2 * k_pi * p.yaw_frequency_hz * t_s + p.yaw_phase_rad);
-    const double pitch_deg = k_pitch_mean_deg + k_pitch_amplitude_deg * std::sin(alpha + k_pitch_phase_rad);
     const double phi = p.roll_amplitude_rad * std::sin(2 * k_pi * p.roll_frequency_hz * t_s + p.roll_phase_rad);
-    f.pitch_min_deg = std::min(f.pitch_min_deg, pitch_deg);
-    f.pitch_max_deg = std::max(f.pitch_max_deg, pitch_deg);
-    const Eigen::Vector3d undulation(0, 0, -o.undulation_amplitude_mm * std::cos(alpha + k_undulation_phase_rad));
+    const double speed_mm_s = o.speed_m_s * 1000 * (1 + k_speed_modulation * std::cos(alpha));
+    const Eigen::Vector3d path_velocity = speed_mm_s * Eigen::Vector3d(std::cos(p.climb_rad) * std::cos(psi),
+                                                                       std::cos(p.climb_rad) * std::sin(psi),
+                                                                       std::sin(p.climb_rad));
+    const double undulation_phase = alpha + k_undulation_phase_rad;
+    const Eigen::Vector3d undulation(0, 0, -o.undulation_amplitude_mm * std::cos(undulation_phase));
+    const Eigen::Vector3d undulation_velocity(0, 0, o.undulation_amplitude_mm * omega_rad_s * std::sin(undulation_phase));
     f.thorax[i] = path_mm + undulation;
-    const Eigen::Matrix3d R_world_body = body_rotation(psi, pitch_deg * k_deg, phi);
+    const Eigen::Matrix3d R_world_body = body_rotation(path_velocity + undulation_velocity, phi);
     f.right_phase_cycles[i] = phase - p.right.phase_lag_deg / 360;
     f.left_phase_cycles[i] = phase - p.left.phase_lag_deg / 360;
     const Eigen::Vector3d w_r = wing_in_body(o, p.right, f.right_phase_cycles[i], -1);
@@ -133,10 +140,7 @@ FlightTruth build_flight(const SynthOptions& o, const FlightParams& p, std::size
     f.left[i] = f.thorax[i] + R_world_body * w_l;
     f.right_normal[i] = R_world_body * dorsal_normal_in_body(w_r, -1);
     f.left_normal[i] = R_world_body * dorsal_normal_in_body(w_l, +1);
-    const double speed_mm_s = o.speed_m_s * 1000 * (1 + k_speed_modulation * std::cos(alpha));
-    const Eigen::Vector3d direction(std::cos(p.climb_rad) * std::cos(psi), std::cos(p.climb_rad) * std::sin(psi),
-                                    std::sin(p.climb_rad));
-    path_mm += speed_mm_s * dt_s * direction;
+    path_mm += dt_s * path_velocity;
   }
   if (o.asymmetry == Asymmetry::none) mirror_left_from_right(f, std::size_t(o.mirror_step_frames));
   return f;

@@ -30,7 +30,6 @@ struct FlightParams {
 struct FlightTruth {
   std::vector<Eigen::Vector3d> thorax, right, left, right_normal, left_normal;
   std::vector<double> right_phase_cycles, left_phase_cycles;  // stroke phase, 0 = top of stroke
-  double pitch_min_deg = 0, pitch_max_deg = 0;
 };
 
 FlightParams draw_params(const SynthOptions& options, std::mt19937_64& rng);

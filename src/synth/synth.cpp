@@ -82,26 +82,36 @@ Capture make_observed(const SynthOptions& o, const Capture& truth, const std::ve
   return observed;
 }
 
-double angle_deg(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
-  return std::atan2(a.cross(b).norm(), a.dot(b)) * 180.0 / std::numbers::pi;
+double deg(double rad) { return rad * 180.0 / std::numbers::pi; }
+
+// Flapping angle 180 - e_R - e_L, the elevations taken about the body axis chord: each wing's
+// angle above the lateral direction in the plane perpendicular to the chord.
+double flapping_angle_deg(const Eigen::Vector3d& axis, const Eigen::Vector3d& w_right, const Eigen::Vector3d& w_left) {
+  const Eigen::Vector3d lateral = axis.cross(Eigen::Vector3d::UnitZ()).normalized();  // to the right
+  const Eigen::Vector3d up = lateral.cross(axis.normalized());
+  return 180.0 - deg(std::atan2(w_right.dot(up), w_right.dot(lateral))) -
+         deg(std::atan2(w_left.dot(up), -w_left.dot(lateral)));
 }
 
 void measure_truth(const SynthOptions& o, const FlightTruth& f, SynthResult& r) {
-  const std::size_t n = f.thorax.size();
+  const std::size_t n = f.thorax.size(), m = std::size_t(o.mirror_step_frames);
   double path_mm = 0, distance_mm = 0;
-  r.flapping_angle_min_deg = 180;
-  r.flapping_angle_max_deg = 0;
+  r.flapping_angle_min_deg = r.pitch_min_deg = 360;
+  r.flapping_angle_max_deg = r.pitch_max_deg = -360;
   for (std::size_t i = 0; i < n; ++i) {
     if (i > 0) path_mm += (f.thorax[i] - f.thorax[i - 1]).norm();
     distance_mm += (f.right[i] - f.thorax[i]).norm() + (f.left[i] - f.thorax[i]).norm();
-    const double beta = angle_deg(f.right[i] - f.thorax[i], f.left[i] - f.thorax[i]);
+    const Eigen::Vector3d axis = i + m < n ? f.thorax[i + m] - f.thorax[i] : f.thorax[n - 1] - f.thorax[n - 1 - m];
+    const double beta = flapping_angle_deg(axis, f.right[i] - f.thorax[i], f.left[i] - f.thorax[i]);
     r.flapping_angle_min_deg = std::min(r.flapping_angle_min_deg, beta);
     r.flapping_angle_max_deg = std::max(r.flapping_angle_max_deg, beta);
+    if (i + m >= n) continue;
+    const double pitch = deg(std::atan2(axis.z(), std::hypot(axis.x(), axis.y())));
+    r.pitch_min_deg = std::min(r.pitch_min_deg, pitch);
+    r.pitch_max_deg = std::max(r.pitch_max_deg, pitch);
   }
   r.mean_speed_m_s = path_mm / 1000.0 / (double(n - 1) / o.rate_hz);
   r.wing_distance_mm = distance_mm / double(2 * n);
-  r.pitch_min_deg = f.pitch_min_deg;
-  r.pitch_max_deg = f.pitch_max_deg;
 }
 
 void record_metadata(const SynthOptions& o, const SynthResult& r, Capture& c, const char* kind) {

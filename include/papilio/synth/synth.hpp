@@ -2,8 +2,9 @@
 // Synthetic butterfly captures with known ground truth (docs/synth.md describes the model).
 //
 // A flight is a body path (forward speed, slow turns, vertical undulation at the flapping
-// frequency), a body orientation (yaw along the path, pitch oscillating at the flapping frequency,
-// a slow roll) and per forewing a near-sinusoidal stroke about the body axis. The observed capture
+// frequency), a body orientation (along the thorax velocity, so yaw follows the turns and pitch
+// oscillates with the undulation at the flapping frequency; a slow roll) and per forewing a
+// sinusoidal stroke about the body axis with a fore-aft sweep. The observed capture
 // adds Gaussian noise and drops markers in phase-locked windows of each wingbeat plus random short
 // gaps, calibrated so the requested fraction of frames misses at least one marker.
 #include <cstdint>
@@ -55,17 +56,19 @@ struct SynthResult {
   Capture truth;     // noise-free, gap-free, same markers, every sample FillMethod::measured
 
   double flap_frequency_hz = 0;       // exactly the option
-  double flap_amplitude_deg = 0;      // nominal peak-to-peak flapping angle (mean of both wings)
-  double right_amplitude_deg = 0;     // per-wing nominal amplitude (contribution x 2)
+  // Flapping angle beta = 180 - e_R - e_L, e = a wing's elevation about the body axis (its angle
+  // above the lateral direction in the plane perpendicular to r_t(i+m) - r_t(i)).
+  double flap_amplitude_deg = 0;      // nominal peak-to-peak beta (mean of both wings)
+  double right_amplitude_deg = 0;     // per-wing nominal amplitude (2 x the peak-to-peak of e_R)
   double left_amplitude_deg = 0;
   double phase_lag_deg = 0;           // left wing behind the right
-  double flapping_angle_min_deg = 0;  // measured on the truth: angle between thorax->wings
+  double flapping_angle_min_deg = 0;  // beta measured on the truth
   double flapping_angle_max_deg = 0;
   double undulation_frequency_hz = 0; // = flap frequency
   double undulation_amplitude_mm = 0; // nominal (half peak-to-peak of the vertical undulation)
   double mean_speed_m_s = 0;          // measured on the truth thorax: mean |dr/dt|
   double wing_distance_mm = 0;        // measured on the truth: mean thorax-to-wing distance
-  double pitch_min_deg = 0;           // body pitch range of the model
+  double pitch_min_deg = 0;           // measured on the truth: elevation of r_t(i+m) - r_t(i)
   double pitch_max_deg = 0;
   double roll_amplitude_deg = 0;
   double missing_fraction = 0;        // achieved in `observed`
