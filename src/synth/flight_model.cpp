@@ -12,17 +12,16 @@ namespace {
 constexpr double k_pi = std::numbers::pi;
 constexpr double k_deg = k_pi / 180.0;
 
-// Centre of the flapping angle range: [92.5 - A/2, 92.5 + A/2] stays inside (0, 180) for A <= 170.
-constexpr double k_flap_mid_deg = 92.5;
 // Sweep of the wing out of the plane perpendicular to the body axis (negative = backwards),
 // fitted by eye to flights 5, 7 and 11: -55 deg at the top of the stroke, +10 at the bottom, 0
 // mid-downstroke and -45 mid-upstroke (the wing tip's loop).
 constexpr double k_sweep_mid_deg = -22.5;
 constexpr double k_sweep_cos_deg = -32.5;
 constexpr double k_sweep_sin_deg = 22.5;
+constexpr double k_feathering_deg = 15;        // wing rotation about its long axis (5 markers)
 constexpr double k_bending_fraction = 0.0375;  // thorax-to-wing distance varies +-3.75 % at 2f
 constexpr double k_undulation_phase_rad = 0.3; // body rises during the downstroke
-constexpr double k_speed_modulation = 0.15;    // forward speed varies +-15 % within a beat
+constexpr double k_speed_modulation = 0.3;     // forward speed varies +-30 % within a beat
 
 struct Asym {
   double amplitude_ratio, lag_deg, roll_deg;
@@ -41,10 +40,11 @@ double uniform(std::mt19937_64& rng, double lo, double hi) {
   return std::uniform_real_distribution<double>(lo, hi)(rng);
 }
 
-// R_world_body: body x along the thorax velocity (so body pitch follows the undulation, at the
-// flapping frequency), y to the left and horizontal before the roll phi about x.
-Eigen::Matrix3d body_rotation(const Eigen::Vector3d& velocity, double phi) {
-  const Eigen::Vector3d x = velocity.normalized();
+// R_world_body: body x along the body axis chord (so body pitch follows the undulation, at the
+// flapping frequency, and the stroke is about the axis the paper's fill and the analysis use),
+// y to the left and horizontal before the roll phi about x.
+Eigen::Matrix3d body_rotation(const Eigen::Vector3d& axis, double phi) {
+  const Eigen::Vector3d x = axis.normalized();
   const Eigen::Vector3d y0 = Eigen::Vector3d::UnitZ().cross(x).normalized();
   const Eigen::Vector3d z0 = x.cross(y0);
   Eigen::Matrix3d R;
@@ -56,11 +56,11 @@ Eigen::Matrix3d body_rotation(const Eigen::Vector3d& velocity, double phi) {
 
 // Wing vector in the body frame (x forward, y left, z up); side = +1 left, -1 right. Seen along
 // the body axis the wing stands at elevation e above the body's horizontal, so the flapping angle
-// 180 - e_R - e_L about the body axis is 92.5 - A/2 cos(2 pi phase) for equal wings; the wing
+// 180 - e_R - e_L about the body axis is mean - A/2 cos(2 pi phase) for equal wings; the wing
 // also sweeps fore and aft by s (the loop of the real flights).
 Eigen::Vector3d wing_in_body(const SynthOptions& o, const WingStroke& w, double phase_cycles, double side) {
   const double alpha = 2 * k_pi * phase_cycles;
-  const double elevation = (90 - k_flap_mid_deg / 2 + w.amplitude_deg / 4 * std::cos(alpha)) * k_deg;
+  const double elevation = (90 - o.flap_mean_deg / 2 + w.amplitude_deg / 4 * std::cos(alpha)) * k_deg;
   const double sweep = (k_sweep_mid_deg + k_sweep_cos_deg * std::cos(alpha) + k_sweep_sin_deg * std::sin(alpha)) * k_deg;
   const double radius = o.wing_distance_mm * (1 + k_bending_fraction * std::sin(2 * alpha));
   return radius * Eigen::Vector3d(std::sin(sweep), side * std::cos(sweep) * std::cos(elevation),
@@ -68,9 +68,14 @@ Eigen::Vector3d wing_in_body(const SynthOptions& o, const WingStroke& w, double 
 }
 
 // Dorsal normal: perpendicular to the wing vector and the body axis, pointing up at mid-stroke.
-Eigen::Vector3d dorsal_normal_in_body(const Eigen::Vector3d& wing, double side) {
+// The wing also feathers: it turns about its own long axis by +-k_feathering_deg, most at
+// mid-stroke and with opposite signs on the down- and upstroke, so the normal does not stay in
+// the plane perpendicular to the body axis.
+Eigen::Vector3d dorsal_normal_in_body(const Eigen::Vector3d& wing, double side, double phase_cycles) {
   const Eigen::Vector3d x = Eigen::Vector3d::UnitX();
-  return (side > 0 ? x.cross(wing) : wing.cross(x)).normalized();
+  const Eigen::Vector3d flat = (side > 0 ? x.cross(wing) : wing.cross(x)).normalized();
+  const double feathering = k_feathering_deg * k_deg * std::sin(2 * k_pi * phase_cycles);
+  return Eigen::AngleAxisd(side * feathering, wing.normalized()) * flat;
 }
 
 Eigen::Vector3d reflect_point(const Eigen::Vector3d& p, const Eigen::Vector3d& origin, const Eigen::Vector3d& n) {
@@ -108,41 +113,48 @@ FlightParams draw_params(const SynthOptions& o, std::mt19937_64& rng) {
   return p;
 }
 
-FlightTruth build_flight(const SynthOptions& o, const FlightParams& p, std::size_t n_frames) {
-  FlightTruth f;
-  for (auto* v : {&f.thorax, &f.right, &f.left, &f.right_normal, &f.left_normal}) v->resize(n_frames);
-  f.right_phase_cycles.resize(n_frames);
-  f.left_phase_cycles.resize(n_frames);
+// The thorax: a path at the nominal speed (modulated within each beat) along a slowly turning
+// heading, plus the vertical undulation; and the stroke phase of each wing.
+void build_thorax(const SynthOptions& o, const FlightParams& p, FlightTruth& f) {
   const double dt_s = 1.0 / o.rate_hz;
-  const double omega_rad_s = 2 * k_pi * o.flap_frequency_hz;
   Eigen::Vector3d path_mm = p.start_mm;
-  for (std::size_t i = 0; i < n_frames; ++i) {
+  for (std::size_t i = 0; i < f.thorax.size(); ++i) {
     const double t_s = double(i) * dt_s;
     const double phase = o.flap_frequency_hz * t_s + p.flap_phase0_cycles;
     const double alpha = 2 * k_pi * phase;
     const double psi = p.heading0_rad + p.turn_rate_rad_s * t_s +
                        p.yaw_amplitude_rad * std::sin(2 * k_pi * p.yaw_frequency_hz * t_s + p.yaw_phase_rad);
-    const double phi = p.roll_amplitude_rad * std::sin(2 * k_pi * p.roll_frequency_hz * t_s + p.roll_phase_rad);
-    const double speed_mm_s = o.speed_m_s * 1000 * (1 + k_speed_modulation * std::cos(alpha));
-    const Eigen::Vector3d path_velocity = speed_mm_s * Eigen::Vector3d(std::cos(p.climb_rad) * std::cos(psi),
-                                                                       std::cos(p.climb_rad) * std::sin(psi),
-                                                                       std::sin(p.climb_rad));
-    const double undulation_phase = alpha + k_undulation_phase_rad;
-    const Eigen::Vector3d undulation(0, 0, -o.undulation_amplitude_mm * std::cos(undulation_phase));
-    const Eigen::Vector3d undulation_velocity(0, 0, o.undulation_amplitude_mm * omega_rad_s * std::sin(undulation_phase));
+    const Eigen::Vector3d undulation(0, 0, -o.undulation_amplitude_mm * std::cos(alpha + k_undulation_phase_rad));
     f.thorax[i] = path_mm + undulation;
-    const Eigen::Matrix3d R_world_body = body_rotation(path_velocity + undulation_velocity, phi);
     f.right_phase_cycles[i] = phase - p.right.phase_lag_deg / 360;
     f.left_phase_cycles[i] = phase - p.left.phase_lag_deg / 360;
+    const double speed_mm_s = o.speed_m_s * 1000 * (1 + k_speed_modulation * std::cos(alpha));
+    path_mm += speed_mm_s * dt_s *
+               Eigen::Vector3d(std::cos(p.climb_rad) * std::cos(psi), std::cos(p.climb_rad) * std::sin(psi),
+                               std::sin(p.climb_rad));
+  }
+}
+
+FlightTruth build_flight(const SynthOptions& o, const FlightParams& p, std::size_t n_frames) {
+  FlightTruth f;
+  for (auto* v : {&f.thorax, &f.right, &f.left, &f.right_normal, &f.left_normal}) v->resize(n_frames);
+  f.right_phase_cycles.resize(n_frames);
+  f.left_phase_cycles.resize(n_frames);
+  build_thorax(o, p, f);
+  const auto m = std::size_t(o.body_axis_step_frames);
+  for (std::size_t i = 0; i < n_frames; ++i) {
+    const double t_s = double(i) / o.rate_hz;
+    const double phi = p.roll_amplitude_rad * std::sin(2 * k_pi * p.roll_frequency_hz * t_s + p.roll_phase_rad);
+    const Eigen::Vector3d axis = i + m < n_frames ? f.thorax[i + m] - f.thorax[i] : f.thorax[n_frames - 1] - f.thorax[n_frames - 1 - m];
+    const Eigen::Matrix3d R_world_body = body_rotation(axis, phi);
     const Eigen::Vector3d w_r = wing_in_body(o, p.right, f.right_phase_cycles[i], -1);
     const Eigen::Vector3d w_l = wing_in_body(o, p.left, f.left_phase_cycles[i], +1);
     f.right[i] = f.thorax[i] + R_world_body * w_r;
     f.left[i] = f.thorax[i] + R_world_body * w_l;
-    f.right_normal[i] = R_world_body * dorsal_normal_in_body(w_r, -1);
-    f.left_normal[i] = R_world_body * dorsal_normal_in_body(w_l, +1);
-    path_mm += dt_s * path_velocity;
+    f.right_normal[i] = R_world_body * dorsal_normal_in_body(w_r, -1, f.right_phase_cycles[i]);
+    f.left_normal[i] = R_world_body * dorsal_normal_in_body(w_l, +1, f.left_phase_cycles[i]);
   }
-  if (o.asymmetry == Asymmetry::none) mirror_left_from_right(f, std::size_t(o.mirror_step_frames));
+  if (o.asymmetry == Asymmetry::none) mirror_left_from_right(f, m);
   return f;
 }
 

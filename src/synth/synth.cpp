@@ -94,7 +94,7 @@ double flapping_angle_deg(const Eigen::Vector3d& axis, const Eigen::Vector3d& w_
 }
 
 void measure_truth(const SynthOptions& o, const FlightTruth& f, SynthResult& r) {
-  const std::size_t n = f.thorax.size(), m = std::size_t(o.mirror_step_frames);
+  const std::size_t n = f.thorax.size(), m = std::size_t(o.body_axis_step_frames);
   double path_mm = 0, distance_mm = 0;
   r.flapping_angle_min_deg = r.pitch_min_deg = 360;
   r.flapping_angle_max_deg = r.pitch_max_deg = -360;
@@ -127,11 +127,12 @@ void record_metadata(const SynthOptions& o, const SynthResult& r, Capture& c, co
   c.metadata["synth.noise_mm"] = fmt::format("{}", o.noise_mm);
   c.metadata["synth.flap_frequency_hz"] = fmt::format("{}", o.flap_frequency_hz);
   c.metadata["synth.flap_amplitude_deg"] = fmt::format("{}", o.flap_amplitude_deg);
+  c.metadata["synth.flap_mean_deg"] = fmt::format("{}", o.flap_mean_deg);
   c.metadata["synth.speed_m_s"] = fmt::format("{}", o.speed_m_s);
   c.metadata["synth.undulation_amplitude_mm"] = fmt::format("{}", o.undulation_amplitude_mm);
   c.metadata["synth.wing_distance_mm"] = fmt::format("{}", o.wing_distance_mm);
   c.metadata["synth.dorsal_ventral_offset_mm"] = fmt::format("{}", o.dorsal_ventral_offset_mm);
-  c.metadata["synth.mirror_step_frames"] = std::to_string(o.mirror_step_frames);
+  c.metadata["synth.body_axis_step_frames"] = std::to_string(o.body_axis_step_frames);
   c.metadata["synth.is_ends_measured"] = o.is_ends_measured ? "true" : "false";
   c.metadata["synth.mean_speed_m_s"] = fmt::format("{:.4f}", r.mean_speed_m_s);
 }

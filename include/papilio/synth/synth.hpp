@@ -38,12 +38,14 @@ struct SynthOptions {
   int markers = 3;                // 3: thorax, right, left; 5: thorax + dorsal/ventral per wing
   double noise_mm = 0.3;          // std. deviation of the Gaussian noise per coordinate (observed)
   double flap_frequency_hz = 10;  // used exactly (no jitter), e.g. between two spectrum bins
-  double flap_amplitude_deg = 150;     // peak-to-peak flapping angle, in (0, 170]
+  double flap_amplitude_deg = 150;     // peak-to-peak flapping angle beta, in (0, 200]
+  double flap_mean_deg = 150;          // time mean of beta (180 = wings level on average); the
+                                       // range mean +- amplitude / 2 must stay in [5, 355]
   double speed_m_s = 1.2;              // nominal forward speed of the thorax
   double undulation_amplitude_mm = 3;  // vertical body undulation, half peak-to-peak
   double wing_distance_mm = 40;        // thorax to forewing marker (mean; +-1.5 mm wing bending)
   double dorsal_ventral_offset_mm = 2.6;  // 5 markers: distance between the two markers of a wing
-  int mirror_step_frames = 8;          // m of the body axis r_t(i+m) - r_t(i) (asymmetry none)
+  int body_axis_step_frames = 8;       // m: the body axis is r_t(i+m) - r_t(i) (clamped at the end)
   bool is_ends_measured = true;        // first and last frame keep every marker (no end gaps)
 
   // Fails (usage) naming the offending option and its accepted range.

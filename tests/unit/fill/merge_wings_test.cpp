@@ -40,8 +40,8 @@ TEST(MergeWings, RecoversTheWingPathWellBelowTheMarkerOffset) {
     const Capture merged = *merge_dorsal_ventral(r.observed);
     // Half the dorsal-ventral offset (1.3 mm) is the error of using a marker unshifted; noise
     // alone gives sqrt(3) * 0.3 = 0.52 mm for one marker and 0.37 mm for the mean of two.
-    EXPECT_LT(rms_error_mm(merged, r.truth, FillMethod::dorsal_only), 0.6) << "seed " << seed;
-    EXPECT_LT(rms_error_mm(merged, r.truth, FillMethod::ventral_only), 0.6) << "seed " << seed;
+    EXPECT_LT(rms_error_mm(merged, r.truth, FillMethod::dorsal_only), 0.65) << "seed " << seed;
+    EXPECT_LT(rms_error_mm(merged, r.truth, FillMethod::ventral_only), 0.65) << "seed " << seed;
     EXPECT_LT(rms_error_mm(merged, r.truth, FillMethod::dorsal_ventral), 0.45) << "seed " << seed;
   }
 }
@@ -53,8 +53,8 @@ TEST(MergeWings, WingFrameOffsetBeatsWorldMeanOffset) {
   const Capture by_wing = *merge_dorsal_ventral(r.observed);
   const Capture by_world = *merge_dorsal_ventral(r.observed, world);
   const double wing_mm = rms_error_mm(by_wing, r.truth, FillMethod::dorsal_only);
-  EXPECT_LT(wing_mm, 0.15);
-  EXPECT_GT(rms_error_mm(by_world, r.truth, FillMethod::dorsal_only), 4 * wing_mm);
+  EXPECT_LT(wing_mm, 0.3);   // the wing feathers +-15 deg about its long axis
+  EXPECT_GT(rms_error_mm(by_world, r.truth, FillMethod::dorsal_only), 2 * wing_mm);
   EXPECT_EQ(by_world.metadata.at("merge.offset_frame"), "world");
 }
 

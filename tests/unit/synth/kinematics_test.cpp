@@ -84,7 +84,8 @@ TEST(SynthKinematics, FlappingAngleNeverClosesAndSpansTheAmplitude) {
       lo = std::min(lo, flapping_angle_deg(r.truth, f));
       hi = std::max(hi, flapping_angle_deg(r.truth, f));
     }
-    EXPECT_GT(lo, 10.0) << to_string(a);
+    EXPECT_GT(lo, 60.0) << to_string(a);  // the wings never touch
+    EXPECT_NEAR(0.5 * (lo + hi), 150.0, 3.0) << to_string(a);
     EXPECT_NEAR(hi - lo, 150.0, 6.0) << to_string(a);
     EXPECT_NEAR(r.flapping_angle_min_deg, lo, 1e-9);
     EXPECT_NEAR(r.flapping_angle_max_deg, hi, 1e-9);
@@ -127,7 +128,7 @@ TEST(SynthKinematics, BodyUndulatesAtTheFlappingFrequency) {
 
 TEST(SynthKinematics, FlapFrequencyIsUsedExactly) {
   SynthOptions o;
-  o.asymmetry = Asymmetry::none;  // flapping angle close to 92.5 - A/2 cos(2 pi f t + c)
+  o.asymmetry = Asymmetry::none;  // flapping angle = 150 - A/2 cos(2 pi f t + c)
   o.flap_frequency_hz = 10.37;    // between two 2 Hz spectrum bins of a 0.5 s capture
   const SynthResult r = make(o);
   std::vector<double> beta;
@@ -135,7 +136,7 @@ TEST(SynthKinematics, FlapFrequencyIsUsedExactly) {
   double at_f = 0, near_f = 0;
   EXPECT_NEAR(test::sine_amplitude(beta, 500, 10.37, &at_f), 75.0, 1.0);
   test::sine_amplitude(beta, 500, 10.27, &near_f);
-  EXPECT_LT(at_f, 2.5);           // degrees RMS: a sine at exactly 10.37 Hz explains the angle
+  EXPECT_LT(at_f, 0.5);           // degrees RMS: a sine at exactly 10.37 Hz explains the angle
   EXPECT_GT(near_f, 2 * at_f) << at_f;  // and one 0.1 Hz away does not
   EXPECT_EQ(r.flap_frequency_hz, 10.37);
 }

@@ -149,7 +149,7 @@ TEST(SynthOptions, RejectsOutOfRangeValues) {
   EXPECT_TRUE(rejects([](SynthOptions& o) { o.rate_hz = 0; }));
   EXPECT_TRUE(rejects([](SynthOptions& o) { o.duration_s = std::nan(""); }));
   EXPECT_TRUE(rejects([](SynthOptions& o) { o.duration_s = 0.01; }));
-  EXPECT_TRUE(rejects([](SynthOptions& o) { o.flap_amplitude_deg = 175; }));
+  EXPECT_TRUE(rejects([](SynthOptions& o) { o.flap_amplitude_deg = 250; }));
   EXPECT_TRUE(rejects([](SynthOptions& o) { o.noise_mm = -1; }));
   SynthOptions bad;
   bad.markers = 4;
