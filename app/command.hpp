@@ -19,6 +19,7 @@ using Registrar = void (*)(CLI::App& app, Action& action);
 void add_synth(CLI::App& app, Action& action);
 void add_process(CLI::App& app, Action& action);
 void add_demo(CLI::App& app, Action& action);
+void add_analyze(CLI::App& app, Action& action);
 
 // Sets `action` to `work` when `sub` is the chosen subcommand.
 inline void on_select(CLI::App* sub, Action& action, Action work) {

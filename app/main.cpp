@@ -13,6 +13,7 @@ namespace {
 
 // Every subcommand, in the order `papilio --help` lists them.
 const std::vector<papilio::cli::Registrar> k_commands = {
+    papilio::cli::add_analyze,
 };
 
 }  // namespace

@@ -66,12 +66,9 @@ Json beyond_paper(const FlightMetrics& m) {
   for (const auto& [key, s] : m.wingbeat_spread) spread_json[key] = spread(s);
   Json beats = Json::array();
   for (const Wingbeat& w : m.wingbeats) beats.push_back(wingbeat(w));
-  return {{"stroke_plane_angle_deg", number(m.stroke_plane_angle_deg)},
-          {"right_elevation_mean_deg", number(m.right_elevation_mean_deg)},
+  // stroke_plane_angle_deg and the asymmetries are top-level keys (table_columns).
+  return {{"right_elevation_mean_deg", number(m.right_elevation_mean_deg)},
           {"left_elevation_mean_deg", number(m.left_elevation_mean_deg)},
-          {"elevation_asymmetry_deg", number(m.elevation_asymmetry_deg)},
-          {"amplitude_asymmetry_deg", number(m.amplitude_asymmetry_deg)},
-          {"wing_phase_lag_deg", number(m.wing_phase_lag_deg)},
           {"wingbeat_spread", spread_json},
           {"wingbeats", beats}};
 }

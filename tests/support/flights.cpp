@@ -1,16 +1,15 @@
 #include "support/flights.hpp"
 
 #include <cmath>
-#include <fstream>
 #include <numbers>
-#include <sstream>
 #include <stdexcept>
-#include <string>
 #include <vector>
 
 #include <fmt/core.h>
 
 #include <Eigen/Geometry>
+
+#include <papilio/io/capture_io.hpp>
 
 #include "support/paths.hpp"
 
@@ -60,26 +59,9 @@ Capture SyntheticFlight::build() const {
 }
 
 Capture load_flight_txt(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error("cannot read " + path.string());
-  std::vector<std::vector<double>> rows;
-  std::string line;
-  while (std::getline(in, line)) {
-    std::istringstream fields(line);
-    std::vector<double> row;
-    std::string field;
-    while (fields >> field) row.push_back(field == "NaN" || field == "nan" ? k_nan : std::stod(field));
-    if (row.empty()) continue;
-    if (row.size() != 9) throw std::runtime_error(path.string() + ": expected 9 columns");
-    rows.push_back(row);
-  }
-  Capture c(rows.size(), wing_markers(), 500.0);
-  for (std::size_t i = 0; i < rows.size(); ++i)
-    for (std::size_t m = 0; m < 3; ++m) {
-      const Vector3d p(rows[i][3 * m], rows[i][3 * m + 1], rows[i][3 * m + 2]);
-      if (p.allFinite()) c.set_position(i, m, p, FillMethod::measured);
-    }
-  return c;
+  auto capture = io::read_capture(path);
+  if (!capture) throw std::runtime_error(capture.error().message);
+  return std::move(*capture);
 }
 
 std::filesystem::path flight_path(int number) {

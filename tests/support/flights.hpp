@@ -1,6 +1,6 @@
 #pragma once
-// Test flights for the analyze stage: a synthetic butterfly with known kinematics, and a small
-// reader for the public dataset's 9-column flightNN.txt files (until the io stage is on main).
+// Test flights for the analyze stage: a synthetic butterfly with known kinematics, and the public
+// dataset's flightNN.txt files read through the io stage.
 #include <filesystem>
 
 #include <papilio/core/capture.hpp>
@@ -37,7 +37,7 @@ struct SyntheticFlight {
   Capture build() const;
 };
 
-// Reads a 9-column thorax/right/left text file at 500 Hz; throws on a malformed file.
+// Reads a capture with io::read_capture (txt: 500 Hz); throws with the reader's message on failure.
 Capture load_flight_txt(const std::filesystem::path& path);
 
 // The shared dataset's flightNN.txt.
