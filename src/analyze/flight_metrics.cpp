@@ -123,6 +123,10 @@ void Analyzer::table2_means() {
 }
 
 bool Analyzer::resolvable(const char* what, const Estimate& e) {
+  if (e.peak && !(e.peak->amplitude > 1e-9)) {
+    note(fmt::format("{} frequency not resolvable: the series does not oscillate", what));
+    return false;
+  }
   if (e.peak && e.fit && e.cycles() >= m_options.min_wingbeats) return true;
   const double seconds = double(e.run.count) / m_k.rate_hz;
   if (e.fit)

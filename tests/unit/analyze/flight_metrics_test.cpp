@@ -128,6 +128,15 @@ TEST(AnalyzeFlight, GapsAreSkippedAndCounted) {
   EXPECT_NEAR(*m.flapping_frequency_refined_hz, 10.0, 0.05);
 }
 
+TEST(AnalyzeFlight, FlatUndulationIsNotResolvable) {
+  test::SyntheticFlight flight;
+  flight.undulation_mm = 0.0;
+  const FlightMetrics m = analyze(flight, "flat.txt");
+  EXPECT_FALSE(m.undulation_frequency_hz);
+  EXPECT_TRUE(says(m, "flat.txt: undulation frequency not resolvable: the series does not oscillate"));
+  EXPECT_TRUE(m.flapping_frequency_hz);
+}
+
 TEST(AnalyzeFlight, ResolutionIsAlwaysStated) {
   const FlightMetrics m = analyze(test::SyntheticFlight{});
   EXPECT_TRUE(says(m, "spectrum resolution 2.08 Hz"));
