@@ -17,6 +17,7 @@ const std::vector<papilio::cli::Registrar> k_commands = {
     papilio::cli::add_synth,
     papilio::cli::add_inspect,
     papilio::cli::add_process,
+    papilio::cli::add_analyze,
 };
 
 }  // namespace
