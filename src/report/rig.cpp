@@ -19,11 +19,14 @@ Vector3d orthogonal_unit(const Vector3d& v, const Vector3d& axis, const Vector3d
   return w.norm() > k_tiny ? Vector3d(w.normalized()) : fallback;
 }
 
-// Forward direction of the body at frame i (world, +Y up), from r_t(i+m) - r_t(i-m).
+// Forward direction of the body at frame i (world, +Y up): r_t(i+m) - r_t(i), the last m frames
+// clamped to r_t(N-1) - r_t(N-1-m), as analyze::Kinematics::body_axis (and the fill) define it.
+// With fewer than m + 1 frames the whole capture's first-to-last direction is used.
 Vector3d forward_at(const Capture& c, std::size_t thorax, std::size_t i, std::size_t m, const Vector3d& previous) {
-  const std::size_t lo = i >= m ? i - m : 0;
-  const std::size_t hi = std::min(c.n_frames() - 1, i + m);
-  const Vector3d d = to_y_up(c.position(hi, thorax) - c.position(lo, thorax));
+  const std::size_t n = c.n_frames();
+  const std::size_t step = std::min(m, n - 1);
+  const std::size_t a = i + step < n ? i : n - 1 - step;
+  const Vector3d d = to_y_up(c.position(a + step, thorax) - c.position(a, thorax));
   return d.norm() > k_tiny ? Vector3d(d.normalized()) : previous;
 }
 

@@ -37,3 +37,13 @@ double flapping_angle_deg(const Capture& capture, std::size_t frame) {
 }
 
 }  // namespace papilio::test
+
+namespace papilio::test {
+
+double beta_from_body_spans_deg(const Eigen::Vector3d& right_span, const Eigen::Vector3d& left_span) {
+  const double e_right = std::atan2(right_span.y(), -right_span.x());
+  const double e_left = std::atan2(left_span.y(), left_span.x());
+  return 180.0 - (e_right + e_left) * 180.0 / std::numbers::pi;
+}
+
+}  // namespace papilio::test

@@ -30,3 +30,11 @@ Capture make_flapping_flight(const FlappingFlight& f = {});
 double flapping_angle_deg(const Capture& capture, std::size_t frame);
 
 }  // namespace papilio::test
+
+namespace papilio::test {
+
+// The flapping angle beta = 180 - e_R - e_L (analyze::Kinematics) from the forewing span
+// directions in body axes (+X left, +Y up, +Z forward): e = elevation above the lateral axis.
+double beta_from_body_spans_deg(const Eigen::Vector3d& right_span, const Eigen::Vector3d& left_span);
+
+}  // namespace papilio::test

@@ -20,8 +20,8 @@
 namespace papilio::report {
 
 struct RigOptions {
-  // Frames between the two thorax samples that give the body direction r_t(i+m) - r_t(i-m), the
-  // step size m of the paper's Section 4.1 (its default 8 at 500 Hz).
+  // Frames between the two thorax samples that give the body direction r_t(i+m) - r_t(i), the
+  // step size m of the paper's Section 4.1 (its optimum 8 at 500 Hz), as in analyze::Kinematics.
   std::size_t step_frames = 8;
   // Hindwing rotation as a fraction of its forewing's (slerp from rest): the hindwings follow.
   double hindwing_follow = 0.85;
@@ -62,8 +62,10 @@ Eigen::Vector3d rest_span(Wing wing);
 
 // Builds the rig from the capture's thorax and forewing markers (require_wing_set). Missing samples
 // are bridged by linear interpolation (held at the ends) and counted in bridged_samples. The body
-// frame: forward = r_t(i+m) - r_t(i-m) (clamped at the ends); left = r_l - r_r made orthogonal to
-// forward (world left of travel when the wings coincide); up = forward x left. Each forewing is
+// frame: forward = r_t(i+m) - r_t(i) (the last m frames clamped, analyze's body axis); left =
+// r_l - r_r made orthogonal to forward (world left of travel when the wings coincide); up =
+// forward x left. So the forewing elevations in the body's cross plane give analyze's flapping
+// angle beta = 180 - e_R - e_L (the sum does not depend on roll). Each forewing is
 // rotated so that its span points from the thorax to its marker exactly, its chord kept as close
 // to the body's forward axis as possible (no twist). Fails (bad_data) when a wing-set role is
 // absent, a marker has no measured sample, or the capture has fewer than 2 frames.

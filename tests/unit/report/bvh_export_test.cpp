@@ -5,6 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include <papilio/analyze/kinematics.hpp>
+#include <papilio/io/capture_io.hpp>
+
 #include "support/bvh_reader.hpp"
 #include "support/flapping_flight.hpp"
 #include "support/paths.hpp"
@@ -36,6 +39,19 @@ TEST(ReportBvh, ForewingJointsReproduceTheFlappingAngle) {
   const Eigen::Vector3d left = body * bvh.rotation(bvh.find("forewing_left"), frame) * Eigen::Vector3d(1, 0, 0);
   const double beta_deg = std::acos(right.dot(left)) * 180.0 / std::numbers::pi;
   EXPECT_NEAR(beta_deg, test::flapping_angle_deg(c, frame), 1e-3);  // 6-decimal degrees in the file
+}
+
+TEST(ReportBvh, JointAnglesOfARealFlightGiveAnalyzesFlappingAngle) {
+  auto c = io::read_capture(test::shared_path("data/butterfly-flights/flight12.txt"));
+  ASSERT_TRUE(c) << c.error().message;
+  auto k = analyze::compute_kinematics(*c);
+  ASSERT_TRUE(k);
+  const test::Bvh bvh = exported(*c);
+  ASSERT_EQ(bvh.n_frames, c->n_frames());
+  const std::size_t frame = 150;
+  const Eigen::Vector3d right = bvh.rotation(bvh.find("forewing_right"), frame) * Eigen::Vector3d(-1, 0, 0);
+  const Eigen::Vector3d left = bvh.rotation(bvh.find("forewing_left"), frame) * Eigen::Vector3d(1, 0, 0);
+  EXPECT_NEAR(test::beta_from_body_spans_deg(right, left), k->beta_deg[frame], 1e-3);
 }
 
 TEST(ReportBvh, RootTranslationIsTheThoraxInCentimetresYUp) {

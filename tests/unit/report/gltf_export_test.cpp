@@ -7,6 +7,9 @@
 #include <gtest/gtest.h>
 #include <tiny_gltf.h>
 
+#include <papilio/analyze/kinematics.hpp>
+#include <papilio/io/capture_io.hpp>
+
 #include "support/flapping_flight.hpp"
 #include "support/paths.hpp"
 
@@ -75,6 +78,19 @@ TEST(ReportGltf, WingRotationAtAKnownFrameMatchesTheFlappingAngle) {
   const Eigen::Vector3d left = body * (key_rotation(m, 2, k) * Eigen::Vector3d(1, 0, 0));
   const double beta_deg = std::acos(right.normalized().dot(left.normalized())) * 180.0 / std::numbers::pi;
   EXPECT_NEAR(beta_deg, test::flapping_angle_deg(c, k), 0.01);
+}
+
+TEST(ReportGltf, WingRotationsOfARealFlightGiveAnalyzesFlappingAngle) {
+  auto c = io::read_capture(test::shared_path("data/butterfly-flights/flight05.txt"));
+  ASSERT_TRUE(c) << c.error().message;
+  auto k = analyze::compute_kinematics(*c);
+  ASSERT_TRUE(k) << k.error().message;
+  const tinygltf::Model m = load(glb(*c));
+  for (std::size_t frame : {40u, 117u, 200u}) {
+    const Eigen::Vector3d right = key_rotation(m, 1, frame) * Eigen::Vector3d(-1, 0, 0);
+    const Eigen::Vector3d left = key_rotation(m, 2, frame) * Eigen::Vector3d(1, 0, 0);
+    EXPECT_NEAR(test::beta_from_body_spans_deg(right, left), k->beta_deg[frame], 0.01) << "frame " << frame;
+  }
 }
 
 TEST(ReportGltf, ThoraxTranslationIsInMetresYUp) {
