@@ -2,10 +2,10 @@
 
 #include <array>
 
+#include <papilio/io/c3d.hpp>
 #include <papilio/io/papilio_csv.hpp>
 #include <papilio/io/qtm_tsv.hpp>
 #include <papilio/io/trc_format.hpp>
-#include <papilio/io/c3d.hpp>
 #include <papilio/io/txt_format.hpp>
 #include <papilio/io/vicon_csv.hpp>
 
@@ -15,8 +15,7 @@ namespace papilio::io {
 namespace {
 
 // One row per format. The first row with an extension is that extension's writer.
-// C3D: {"c3d", "c3d", "C3D", &looks_like_c3d, &parse_c3d, &format_c3d, true}.
-const std::array<FormatEntry, 5> k_formats{{
+const std::array<FormatEntry, 6> k_formats{{
     {"txt", "txt", "dataset text (9 columns: thorax, right wing, left wing)", nullptr, &parse_txt, &format_txt,
      false},
     {"tsv", "tsv", "Qualisys QTM TSV (NO_OF_FRAMES ... MARKER_NAMES)", &looks_like_qtm_tsv, &parse_qtm_tsv,
@@ -26,7 +25,6 @@ const std::array<FormatEntry, 5> k_formats{{
     {"vicon", "csv", "Vicon Nexus CSV (first line 'Trajectories')", &looks_like_vicon_csv, &parse_vicon_csv,
      &format_vicon_csv, false},
     {"trc", "trc", "TRC (first line 'PathFileType 4 ...')", &looks_like_trc, &parse_trc, &format_trc, false},
-const std::array<FormatEntry, 2> k_formats{{
     {"c3d", "c3d", "C3D (binary motion capture, c3d.org)", &sniff_c3d, &parse_c3d_file, &encode_c3d, true},
 }};
 
