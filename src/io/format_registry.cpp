@@ -1,7 +1,9 @@
 #include <papilio/io/format_registry.hpp>
 
 #include <array>
+#include <span>
 
+#include <papilio/io/c3d.hpp>
 #include <papilio/io/papilio_csv.hpp>
 #include <papilio/io/qtm_tsv.hpp>
 #include <papilio/io/trc_format.hpp>
@@ -13,9 +15,17 @@
 namespace papilio::io {
 namespace {
 
+// C3D: the second byte of the header is 0x50 (C3D User Guide, header word 1).
+bool looks_like_c3d(std::string_view head) { return head.size() >= 2 && static_cast<unsigned char>(head[1]) == 0x50; }
+
+Expected<Capture> read_c3d(std::string_view bytes, const std::string& source, std::optional<double> rate_hz) {
+  PAPILIO_TRY(Capture capture, parse_c3d(std::as_bytes(std::span(bytes.data(), bytes.size())), source));
+  if (rate_hz) capture.set_rate_hz(*rate_hz);
+  return capture;
+}
+
 // One row per format. The first row with an extension is that extension's writer.
-// C3D: {"c3d", "c3d", "C3D", &looks_like_c3d, &parse_c3d, &format_c3d, true}.
-const std::array<FormatEntry, 5> k_formats{{
+const std::array<FormatEntry, 6> k_formats{{
     {"txt", "txt", "dataset text (9 columns: thorax, right wing, left wing)", nullptr, &parse_txt, &format_txt,
      false},
     {"tsv", "tsv", "Qualisys QTM TSV (NO_OF_FRAMES ... MARKER_NAMES)", &looks_like_qtm_tsv, &parse_qtm_tsv,
@@ -25,6 +35,7 @@ const std::array<FormatEntry, 5> k_formats{{
     {"vicon", "csv", "Vicon Nexus CSV (first line 'Trajectories')", &looks_like_vicon_csv, &parse_vicon_csv,
      &format_vicon_csv, false},
     {"trc", "trc", "TRC (first line 'PathFileType 4 ...')", &looks_like_trc, &parse_trc, &format_trc, false},
+    {"c3d", "c3d", "C3D (binary; header byte 2 = 0x50)", &looks_like_c3d, &read_c3d, &encode_c3d, true},
 }};
 
 std::string expected_list(std::string_view extension) {

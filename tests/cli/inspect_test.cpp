@@ -68,3 +68,33 @@ TEST(CliInspect, JsonToAFileKeepsTextOnStdout) {
 
 }  // namespace
 }  // namespace papilio::test
+
+namespace papilio::test {
+namespace {
+
+TEST(CliInspect, C3dThroughTheFormatTable) {
+  const auto path = shared_path("data/c3d/c3d.org/sample01/Eb015pi.c3d").string();
+  const CliResult r = run_papilio({"inspect", path, "--json", "-"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto json = nlohmann::json::parse(r.out);
+  EXPECT_EQ(json["format"], "c3d");
+  EXPECT_EQ(json["frames"], 450);
+  EXPECT_EQ(json["markers"].size(), 26u);
+  EXPECT_EQ(json["rate_hz"], 50.0);
+  std::size_t missing = 0;
+  for (const auto& m : json["markers"]) missing += m["missing_frames"].get<std::size_t>();
+  EXPECT_EQ(missing, 226u);
+}
+
+TEST(CliInspect, TrcWithoutMarkersWarnsOnStderrOnly) {
+  const auto path = shared_path("data/trc/btk/10002-20130626160334-Unnamed.trc").string();
+  const CliResult r = run_papilio({"inspect", path, "--json", "-"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("papilio: warning:"), std::string::npos);
+  const auto json = nlohmann::json::parse(r.out);
+  EXPECT_EQ(json["frames"], 882);
+  EXPECT_FALSE(json["warnings"].empty());
+}
+
+}  // namespace
+}  // namespace papilio::test

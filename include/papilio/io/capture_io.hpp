@@ -28,7 +28,7 @@ struct MarkerMap {
 };
 
 struct ReadOptions {
-  std::optional<std::string> format;  // "txt", "tsv", "csv", "vicon", "trc" (later "c3d"); else by extension / first line
+  std::optional<std::string> format;  // "txt", "tsv", "csv", "vicon", "trc", "c3d"; else by extension / first line
   std::optional<double> rate_hz;      // overrides the file's rate; txt default 500 Hz
   MarkerMap roles;                    // explicit roles; unnamed roles are guessed
   bool guess_roles = true;
