@@ -48,8 +48,8 @@ struct WriteOptions {
   Status validate() const;
 };
 
-// Writes a capture atomically (never half-written). "-" writes to stdout (format then required
-// or txt). Formats without an inline fill record get the sidecar `PATH.fill.tsv` when any sample
+// Writes a capture atomically (never half-written). "-" writes to stdout (no sidecar; format
+// else txt). Formats without an inline fill record get the sidecar `PATH.fill.tsv` when any sample
 // is filled or has an error estimate (a stale sidecar from an earlier write is removed otherwise).
 // Fails: usage (unknown format), bad_data (the format cannot hold this capture, e.g. txt needs
 // exactly thorax/right_wing/left_wing), io.
