@@ -63,6 +63,13 @@ void add_chunked_strings(C3dParameterWriter& w, int group, const std::string& na
   }
 }
 
+// One description per point: its role when papilio knows one ("thorax", "right_wing", ...).
+std::vector<std::string> descriptions(const Capture& c) {
+  std::vector<std::string> out;
+  for (const Marker& marker : c.markers()) out.emplace_back(marker.role == Role::other ? "" : to_string(marker.role));
+  return out;
+}
+
 void add_point_group(C3dParameterWriter& w, const Capture& c, double scale, std::size_t data_block) {
   w.add_group(k_point, "POINT", "3-D point parameters");
   w.add_int(k_point, "USED", "number of points per frame", {std::int16_t(c.n_markers())}, {});
@@ -73,14 +80,10 @@ void add_point_group(C3dParameterWriter& w, const Capture& c, double scale, std:
     w.add_int(k_point, "FRAMES", "number of frames", {std::int16_t(std::uint16_t(c.n_frames()))}, {});
   else
     w.add_float(k_point, "FRAMES", "number of frames", {float(c.n_frames())}, {});
-  std::vector<std::string> labels, descriptions;
-  for (const Marker& marker : c.markers()) {
-    labels.push_back(marker.name);
-    auto it = c.metadata.find("description:" + marker.name);
-    descriptions.push_back(it != c.metadata.end() ? it->second : "");
-  }
+  std::vector<std::string> labels;
+  for (const Marker& marker : c.markers()) labels.push_back(marker.name);
   add_chunked_strings(w, k_point, "LABELS", "point labels", labels);
-  add_chunked_strings(w, k_point, "DESCRIPTIONS", "point descriptions", descriptions);
+  add_chunked_strings(w, k_point, "DESCRIPTIONS", "point descriptions (papilio: the role)", descriptions(c));
   w.add_strings(k_point, "UNITS", "units of the coordinates", {"mm"}, true);
   w.add_strings(k_point, "X_SCREEN", "display axis", {"+X"}, true);
   w.add_strings(k_point, "Y_SCREEN", "display axis (papilio: +Z up)", {"+Z"}, true);

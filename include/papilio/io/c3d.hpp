@@ -27,6 +27,7 @@ struct C3dInfo {
   std::size_t n_frames = 0;           // frames really read
   std::size_t n_frames_declared = 0;  // frames the parameters (or header) announce
   std::size_t n_points_used = 0;      // POINT:USED (or the header count)
+  std::vector<std::string> point_descriptions;  // POINT:DESCRIPTIONS (+ DESCRIPTIONS2...), one per point
   std::size_t n_invalid = 0;          // point-frames whose residual word was negative (read as NaN)
   std::size_t analog_channels = 0;    // ANALOG:USED (analog data are skipped, not read)
   double analog_rate_hz = 0.0;
