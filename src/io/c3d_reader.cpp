@@ -200,9 +200,8 @@ Capture read_capture(const C3dBytes& bytes, const detail::C3dHeader& header, con
   info.has_papilio_group = detail::apply_papilio_group(params, capture, warnings);
   info.n_invalid = stats.n_invalid;
   fill_info(params, layout, bytes.processor(), units, info);
-  const auto descriptions = params.string_list("POINT", "DESCRIPTIONS");
-  for (std::size_t p = 0; p < capture.n_markers() && p < descriptions.size(); ++p)
-    if (!descriptions[p].empty()) capture.metadata["description:" + capture.marker(p).name] = descriptions[p];
+  info.point_descriptions = params.string_list("POINT", "DESCRIPTIONS");
+  info.point_descriptions.resize(capture.n_markers());
   capture.metadata["format"] = "c3d";
   capture.metadata["units"] = units.empty() ? "mm" : units;
   capture.metadata["processor"] = info.processor;
