@@ -95,6 +95,21 @@ void SavgolFilter::apply(std::span<const double> in, std::span<double> out) cons
   apply_edges(in, out);
 }
 
+double SavgolFilter::value_at(std::span<const double> run, std::size_t frame) const {
+  assert(run.size() >= m_window && frame < run.size());
+  const std::size_t n = m_window, half = n / 2, size = run.size();
+  double acc = 0.0;
+  if (frame < half) {
+    for (std::size_t j = 0; j < n; ++j) acc += m_edge[frame * n + j] * run[j];
+  } else if (frame >= size - half) {
+    const std::size_t r = size - 1 - frame;
+    for (std::size_t j = 0; j < n; ++j) acc += m_edge[r * n + j] * run[size - 1 - j];
+  } else {
+    for (std::size_t j = 0; j < n; ++j) acc += m_kernel[j] * run[frame - half + j];
+  }
+  return acc;
+}
+
 std::vector<ShortRun> smooth_series(std::span<double> series, const SavgolFilter& filter) {
   std::vector<ShortRun> short_runs;
   std::vector<double> buffer;

@@ -38,6 +38,9 @@ class SavgolFilter {
   // Smooths `in` into `out` (same size, not overlapping). Precondition: in.size() >= window_frames()
   // and every sample finite (NaN would spread over a window).
   void apply(std::span<const double> in, std::span<double> out) const;
+  // The one output sample `frame` of apply(run, ...), in O(n): for scoring a few frames (the tuner)
+  // without smoothing the whole run. Same preconditions; frame < run.size().
+  double value_at(std::span<const double> run, std::size_t frame) const;
 
  private:
   void apply_edges(std::span<const double> in, std::span<double> out) const;

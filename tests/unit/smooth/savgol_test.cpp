@@ -39,6 +39,15 @@ TEST(Savgol, ReproducesPolynomialsUpToItsOrderIncludingEdges) {
   }
 }
 
+TEST(Savgol, ValueAtMatchesApplyEverywhere) {
+  const SavgolFilter filter(SavgolOptions{9, 4});
+  std::vector<double> y(30);
+  for (std::size_t i = 0; i < y.size(); ++i) y[i] = std::sin(0.7 * double(i)) + 0.01 * double(i * i);
+  std::vector<double> out(y.size());
+  filter.apply(y, out);
+  for (std::size_t i = 0; i < y.size(); ++i) EXPECT_NEAR(filter.value_at(y, i), out[i], 1e-12) << i;
+}
+
 TEST(Savgol, KernelSumsToOne) {
   for (SavgolOptions o : {SavgolOptions{5, 2}, SavgolOptions{19, 13}, SavgolOptions{61, 1}}) {
     const SavgolFilter filter(o);
