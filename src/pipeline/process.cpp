@@ -4,6 +4,7 @@
 
 #include <fmt/core.h>
 
+#include <papilio/fill/merge_wings.hpp>
 #include <papilio/fill/registry.hpp>
 
 namespace papilio::pipeline {
@@ -42,10 +43,23 @@ Status check_window_fits(const Capture& capture, const ProcessOptions& options) 
   return {};
 }
 
+bool has_dorsal_ventral(const Capture& capture) {
+  for (const Marker& m : capture.markers())
+    if (m.role == Role::right_wing_dorsal || m.role == Role::right_wing_ventral || m.role == Role::left_wing_dorsal ||
+        m.role == Role::left_wing_ventral)
+      return true;
+  return false;
+}
+
 }  // namespace
 
 Expected<ProcessResult> process(Capture input, const ProcessOptions& options) {
   PAPILIO_CHECK(options.validate());
+  if (has_dorsal_ventral(input)) {
+    fill::MergeOptions merge;
+    merge.axis_step_frames = int(options.fill.step_m);
+    PAPILIO_TRY(input, fill::merge_dorsal_ventral(input, merge));
+  }
   PAPILIO_CHECK(check_window_fits(input, options));
   ProcessResult result{input, {}, {}};
   PAPILIO_TRY(fill::FillReport report, fill::run_fill(result.capture, options.fill));

@@ -47,7 +47,8 @@ struct ProcessResult {
   std::vector<std::string> notes;  // end gaps left missing, runs too short to smooth, fallbacks
 };
 
-// Fills and smooths `input`. Measured samples are never changed by the fill (smoothing then
+// Fills and smooths `input`. A five-marker capture (dorsal/ventral roles) is first merged into one
+// marker per wing (fill::merge_dorsal_ventral, body axis step = step_m). Measured samples are never changed by the fill (smoothing then
 // smooths every finite run, measured and filled alike; the fill record is kept). The parameters
 // are recorded in capture.metadata ("method", "step_m", "sg_window", "sg_order", "smooth",
 // "extrapolate"). Fails: usage (invalid options), bad_data (no frames, smoothing window longer

@@ -33,6 +33,18 @@ TEST(ProcessSynth, LeavesNoInteriorNaNOnADefaultSyntheticCapture) {
 // Noise-free: the paper's roll angle, measured from the wing midpoint, is ill-conditioned when the
 // wings are near horizontal, and its cubic spline overshoots across long gaps once phi is noisy
 // (0.3 mm noise: about 24 mm against the spline's 10 mm; see docs/algorithms.md).
+TEST(ProcessSynth, MergesAFiveMarkerCaptureIntoOneMarkerPerWing) {
+  synth::SynthOptions options;
+  options.markers = 5;
+  const auto flight = synth::generate(options);
+  ASSERT_TRUE(flight);
+  const auto result = process(flight->observed, ProcessOptions{});
+  ASSERT_TRUE(result) << result.error().message;
+  ASSERT_EQ(result->capture.n_markers(), 3u);
+  EXPECT_TRUE(result->capture.find_role(Role::left_wing).has_value());
+  for (std::size_t m = 0; m < 3; ++m) EXPECT_EQ(result->capture.missing_count(m), 0u) << m;
+}
+
 TEST(ProcessSynth, SymmetricFillBeatsSplineByAWideMarginOnAMirroredFlight) {
   synth::SynthOptions options;
   options.asymmetry = synth::Asymmetry::none;
