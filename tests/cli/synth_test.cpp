@@ -77,6 +77,22 @@ TEST(CliSynth, FiveMarkersToTxtIsAClearUsageError) {
   EXPECT_FALSE(std::filesystem::exists(dir / "five.truth.txt"));
 }
 
+TEST(CliSynth, FiveMarkersGoToCsvWithTheirRoles) {
+  test::TempDir dir;
+  const auto r = run_papilio({"synth", "-o", (dir / "five.csv").string(), "--markers", "5"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto observed = io::read_capture(dir / "five.csv");
+  const auto truth = io::read_capture(dir / "five.truth.csv");
+  ASSERT_TRUE(observed.has_value()) << observed.error().message;
+  ASSERT_TRUE(truth.has_value()) << truth.error().message;
+  ASSERT_EQ(observed->n_markers(), 5u);
+  EXPECT_EQ(observed->marker(1).name, "RWD");
+  EXPECT_EQ(observed->marker(1).role, Role::right_wing_dorsal);
+  EXPECT_EQ(observed->marker(4).role, Role::left_wing_ventral);
+  EXPECT_EQ(missing_samples(*truth), 0u);
+  EXPECT_GT(missing_samples(*observed), 100u);
+}
+
 TEST(CliSynth, BadOptionsExitTwo) {
   test::TempDir dir;
   const std::string out = (dir / "x.txt").string();
