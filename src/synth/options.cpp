@@ -56,7 +56,7 @@ Status SynthOptions::validate() const {
   if (n_frames < double(body_axis_step_frames) + 2 || n_frames < 10)
     return usage_error(fmt::format("synth: duration_s x rate_hz gives {} frames; at least {} needed", n_frames,
                                    std::max(10, body_axis_step_frames + 2)));
-  if (n_frames > 1e7) return usage_error(fmt::format("synth: {} frames is too many (at most 1e7)", n_frames));
+  if (n_frames > 2e6) return usage_error(fmt::format("synth: {} frames is too many (at most 2e6)", n_frames));
   return {};
 }
 
