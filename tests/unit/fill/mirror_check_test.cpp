@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include "support/flights.hpp"
+#include "support/toy_flights.hpp"
 
 namespace papilio::fill {
 namespace {

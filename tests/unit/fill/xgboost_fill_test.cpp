@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "support/flights.hpp"
+#include "support/toy_flights.hpp"
 
 namespace papilio::fill {
 namespace {
