@@ -7,6 +7,7 @@
 
 #include <papilio/fill/spline_fill.hpp>
 #include <papilio/fill/symmetric.hpp>
+#include <papilio/fill/xgboost_fill.hpp>
 
 namespace papilio::fill {
 namespace {
@@ -17,6 +18,8 @@ const std::array k_methods = {
                             "mirror of the other wing for one-wing gaps (Section 4.1, Eq. 1-4)",
                    &paper_fill},
     FillMethodInfo{"spline", "per-coordinate not-a-knot cubic spline of every gap (baseline)", &spline_fill},
+    FillMethodInfo{"xgboost", "gradient-boosted trees learning one wing from the other in the body frame "
+                              "(baseline, Section 5.1; docs/benchmark.md)", &xgboost_method},
 };
 
 std::string frame_range(std::size_t first, std::size_t last) {

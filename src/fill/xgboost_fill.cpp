@@ -7,6 +7,8 @@
 #include <fmt/core.h>
 #include <xgboost/c_api.h>
 
+#include <papilio/fill/spline_fill.hpp>
+
 namespace papilio::fill {
 namespace {
 
@@ -160,6 +162,16 @@ Expected<Capture> fill_xgboost(const Capture& observed, const XgboostOptions& op
   PAPILIO_CHECK(predict_wing(observed, wings, wings.right, wings.left, options, R, out));
   PAPILIO_CHECK(predict_wing(observed, wings, wings.left, wings.right, options, R, out));
   return out;
+}
+
+Expected<FillReport> xgboost_method(Capture& capture, const FillOptions& options) {
+  PAPILIO_CHECK(check_no_empty_wing_markers(capture));
+  PAPILIO_TRY(const WingSet wings, require_wing_set(capture));
+  spline_fill_marker(capture, wings.thorax, options.extrapolate);
+  PAPILIO_TRY(capture, fill_xgboost(capture, XgboostOptions{.heading_step_m = int(options.step_m)}));
+  for (std::size_t m = 0; m < capture.n_markers(); ++m)
+    if (m != wings.thorax) spline_fill_marker(capture, m, options.extrapolate);
+  return FillReport{};
 }
 
 }  // namespace papilio::fill

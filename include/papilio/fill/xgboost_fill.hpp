@@ -14,6 +14,7 @@
 
 #include <papilio/core/capture.hpp>
 #include <papilio/core/expected.hpp>
+#include <papilio/fill/registry.hpp>
 
 namespace papilio::fill {
 
@@ -38,5 +39,11 @@ Expected<Eigen::MatrixXd> xgboost_fit_predict(const Eigen::MatrixXd& x_train, co
 // with both wings missing stay missing: the caller's spline handles them, as Section 4.1 does).
 // Fails (bad_data) when the roles are absent or fewer than min_training_frames have both wings.
 Expected<Capture> fill_xgboost(const Capture& observed, const XgboostOptions& options = {});
+
+// The `xgboost` fill method of the registry: thorax gaps by spline (the body frame needs the
+// thorax), one-wing gaps by fill_xgboost with default XgboostOptions (seed 1), then what is still
+// missing (both wings missing) by spline, as Section 4.1 does. Fails (bad_data) as fill_xgboost does
+// or when a thorax / wing marker is missing in every frame.
+Expected<FillReport> xgboost_method(Capture& capture, const FillOptions& options);
 
 }  // namespace papilio::fill
