@@ -15,6 +15,8 @@ namespace {
 const std::vector<papilio::cli::Registrar> k_commands = {
     papilio::cli::add_demo,
     papilio::cli::add_inspect,
+    papilio::cli::add_bench_fill,
+    papilio::cli::add_tune,
 };
 
 }  // namespace
