@@ -90,8 +90,16 @@ std::vector<Interval> reached_frames(const std::vector<std::size_t>& frames, std
   return out;
 }
 
+// The hot loops are built for AVX2 too where the CPU has them (ifunc dispatch at load time);
+// the default clone is plain x86-64.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+#define PAPILIO_HOT __attribute__((target_clones("avx2", "default")))
+#else
+#define PAPILIO_HOT
+#endif
+
 // acc += interior rows of W * delta, scattering from each gap frame.
-void scatter_interior(const std::vector<double>& kernel, const std::vector<std::size_t>& frames,
+PAPILIO_HOT void scatter_interior(const std::vector<double>& kernel, const std::vector<std::size_t>& frames,
                       const Series3& delta, Series3& acc) {
   const std::size_t n = kernel.size(), h = n / 2, n_frames = acc[0].size();
   for (std::size_t j : frames) {
@@ -121,21 +129,28 @@ EdgeFrames edge_frames(const std::vector<std::size_t>& frames, std::size_t n_fra
 }
 
 // acc's head and tail rows = W * delta there (overwritten).
-void set_edges(const SmootherOperator& op, const EdgeFrames& edges, const Series3& delta, Series3& acc) {
+PAPILIO_HOT void set_edges(const SmootherOperator& op, const EdgeFrames& edges, const Series3& delta, Series3& acc) {
   const std::size_t n = op.kernel.size(), h = n / 2, n_frames = acc[0].size();
   for (std::size_t a = 0; a < 3; ++a) {
-    for (std::size_t r = 0; r < h; ++r) {
-      double head = 0.0, tail = 0.0;
-      for (std::size_t j : edges.head) head += op.head[r * n + j] * delta[a][j];
-      for (std::size_t j : edges.tail) tail += op.tail[r * n + (j + n - n_frames)] * delta[a][j];
-      acc[a][r] = head;
-      acc[a][n_frames - 1 - r] = tail;
+    double* __restrict head = acc[a].data();
+    double* __restrict tail = acc[a].data() + (n_frames - h);  // tail[h - 1 - r] is output N - 1 - r
+    std::fill(head, head + h, 0.0);
+    std::fill(tail, tail + h, 0.0);
+    for (std::size_t j : edges.head) {
+      const double d = delta[a][j];
+      const double* w = op.head.data() + j * h;
+      for (std::size_t r = 0; r < h; ++r) head[r] += w[r] * d;
+    }
+    for (std::size_t j : edges.tail) {
+      const double d = delta[a][j];
+      const double* w = op.tail.data() + (j + n - n_frames) * h;
+      for (std::size_t r = 0; r < h; ++r) tail[h - 1 - r] += w[r] * d;
     }
   }
 }
 
 // Change of the wing's eps sum over the reached frames, and its error sum over gap frames.
-std::pair<double, double> wing_pass(const BaseError& base, const Series3& acc, const std::vector<Interval>& reached,
+PAPILIO_HOT std::pair<double, double> wing_pass(const BaseError& base, const Series3& acc, const std::vector<Interval>& reached,
                                     const std::vector<bool>& mask) {
   double eps_change = 0.0, gap_sum = 0.0;
   for (const Interval& iv : reached) {
@@ -254,8 +269,8 @@ void score_window_seed(const FlightWork& work, std::size_t flight, std::size_t s
   std::vector<bool> any(n_frames);
   for (std::size_t f = 0; f < n_frames; ++f) any[f] = mask.left[f] || mask.right[f];
   const std::vector<Interval> reached = reached_frames(masked_frames(any), n_frames, n);
-  std::array<WingCase, 2> wings{WingCase{&frames_l, edge_frames(frames_l, n_frames, n)},
-                                WingCase{&frames_r, edge_frames(frames_r, n_frames, n)}};
+  std::array<WingCase, 2> wings{WingCase{&frames_l, edge_frames(frames_l, n_frames, n), nullptr, nullptr, {}},
+                                WingCase{&frames_r, edge_frames(frames_r, n_frames, n), nullptr, nullptr, {}}};
   for (auto& w : wings) w.acc.fill(std::vector<double>(n_frames, 0.0));
   for (std::size_t m = 1; m <= table.space().max_step_m; ++m) {
     const CaseFill& fill = work.fills[seed][m - 1];

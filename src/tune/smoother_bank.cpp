@@ -17,8 +17,8 @@ SmootherOperator make_operator(std::size_t n, std::size_t k) {
     impulse[j] = 1.0;
     op.filter.apply(impulse, response);
     for (std::size_t r = 0; r < h; ++r) {
-      op.head[r * n + j] = response[r];
-      op.tail[r * n + j] = response[n - 1 - r];
+      op.head[j * h + r] = response[r];
+      op.tail[j * h + r] = response[n - 1 - r];
     }
     impulse[j] = 0.0;
   }

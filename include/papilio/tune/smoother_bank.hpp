@@ -12,8 +12,9 @@ namespace papilio::tune {
 
 // out = W x for a series of N >= window frames:
 //   interior (h <= i < N - h, h = window / 2): out[i] = sum_j kernel[j] x[i - h + j];
-//   head rows r < h: out[r] = sum_j head[r * n + j] x[j];
-//   tail rows r < h: out[N - 1 - r] = sum_j tail[r * n + j] x[N - n + j].
+//   head rows r < h: out[r] = sum_j head[j * h + r] x[j];
+//   tail rows r < h: out[N - 1 - r] = sum_j tail[j * h + r] x[N - n + j].
+// (Edge weights are stored input-major so one input's contribution to all edge rows is contiguous.)
 struct SmootherOperator {
   smooth::SavgolOptions options;
   std::vector<double> kernel;
