@@ -100,4 +100,14 @@ std::string describe(const MirrorReport& report) {
   return out;
 }
 
+nlohmann::json mirror_to_json(const MirrorReport& report) {
+  nlohmann::json ranges = nlohmann::json::array();
+  for (const auto& r : report.ranges)
+    ranges.push_back({{"first_frame", r.first_frame}, {"last_frame", r.first_frame + r.n_frames - 1},
+                      {"has_markers", r.has_markers}, {"mirrored", r.is_mirrored}, {"steps_m", r.steps_m}});
+  return {{"mirrored", report.is_mirrored}, {"mirrored_share", report.mirrored_share()},
+          {"step_m", report.dominant_step_m}, {"checked_frames", report.checked_frames},
+          {"mirrored_frames", report.mirrored_frames}, {"ranges", std::move(ranges)}};
+}
+
 }  // namespace papilio::fill

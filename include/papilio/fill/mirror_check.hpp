@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include <papilio/core/capture.hpp>
 #include <papilio/core/expected.hpp>
 
@@ -47,5 +49,9 @@ Expected<MirrorReport> check_mirror(const Capture& capture, const MirrorOptions&
 
 // One line per range, e.g. "frames 0-131: mirror (m = 8)".
 std::string describe(const MirrorReport& report);
+
+// {"mirrored", "mirrored_share", "step_m", "checked_frames", "mirrored_frames", "ranges": [{"first_frame",
+// "last_frame", "has_markers", "mirrored", "steps_m"}]} (step_m 0 = none).
+nlohmann::json mirror_to_json(const MirrorReport& report);
 
 }  // namespace papilio::fill

@@ -1,0 +1,61 @@
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "support/cli.hpp"
+#include "support/paths.hpp"
+
+namespace papilio::test {
+namespace {
+
+std::string flight(const char* name) { return shared_path(std::string("data/butterfly-flights/") + name).string(); }
+
+TEST(CliBenchFill, JsonHasTheIssuesShapeAndSplitsMirroredFlights) {
+  const CliResult r = run_papilio({"bench-fill", flight("flight01.txt"), flight("flight09.txt"), "--seeds", "2",
+                                   "--methods", "paper,spline", "--json", "-"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["protocol"], "random30");
+  EXPECT_EQ(j["seeds"], nlohmann::json::array({1, 2}));
+  const auto& paper = j["methods"]["paper"];
+  for (const char* key : {"gap_error_mm", "gap_error_sd_mm", "eps_mm", "q", "removed_frames"})
+    EXPECT_TRUE(paper[key].is_number()) << key;
+  EXPECT_EQ(paper["flights"]["flight01.txt"]["mirrored"], true);
+  EXPECT_EQ(paper["flights"]["flight09.txt"]["mirrored"], false);
+  EXPECT_EQ(paper["mirrored"]["n_flights"], 1);
+  EXPECT_EQ(paper["non_mirrored"]["n_flights"], 1);
+  // The symmetric fill is near exact on the mirrored flight, not on the measured one.
+  EXPECT_LT(paper["flights"]["flight01.txt"]["gap_error_mm"].get<double>(), 1.0);
+  EXPECT_GT(paper["flights"]["flight09.txt"]["gap_error_mm"].get<double>(), 10.0);
+  EXPECT_NE(r.err.find("non-mirrored"), std::string::npos);  // the table went to stderr
+}
+
+TEST(CliBenchFill, CutsAFlightWithGapsAndWarns) {
+  TempDir dir;
+  const CliResult r = run_papilio({"bench-fill", flight("flight06.txt"), "--seeds", "1", "--methods", "spline",
+                                   "--csv", (dir / "b.csv").string()});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("flight06.txt: 11 frames with missing markers; using frames 0-167 (168 of 179)"),
+            std::string::npos) << r.err;
+  const std::string csv = read_text(dir / "b.csv");
+  EXPECT_EQ(csv.rfind("method,flight,seed,mirrored,n_frames,removed_frames,gap_error_mm,eps_mm,q\n", 0), 0u);
+  EXPECT_NE(csv.find("spline,flight06.txt,1,no,168,"), std::string::npos) << csv;
+}
+
+TEST(CliBenchFill, XgboostRunsAsAFillMethod) {
+  const CliResult r = run_papilio({"bench-fill", flight("flight08.txt"), "--seeds", "1", "--methods", "xgboost", "--json", "-"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  const double gap = j["methods"]["xgboost"]["gap_error_mm"].get<double>();
+  EXPECT_GT(gap, 1.0);
+  EXPECT_LT(gap, 30.0);
+}
+
+TEST(CliBenchFill, UnknownProtocolAndMethodAreUsageErrors) {
+  EXPECT_EQ(run_papilio({"bench-fill", flight("flight01.txt"), "--protocol", "random45"}).exit_code, 2);
+  const CliResult r = run_papilio({"bench-fill", flight("flight01.txt"), "--methods", "magic"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("'magic' is not a fill method"), std::string::npos) << r.err;
+}
+
+}  // namespace
+}  // namespace papilio::test
