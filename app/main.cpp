@@ -18,6 +18,8 @@ const std::vector<papilio::cli::Registrar> k_commands = {
     papilio::cli::add_inspect,
     papilio::cli::add_process,
     papilio::cli::add_analyze,
+    papilio::cli::add_bench_fill,
+    papilio::cli::add_tune,
 };
 
 }  // namespace
