@@ -20,6 +20,9 @@ void add_synth(CLI::App& app, Action& action);
 void add_process(CLI::App& app, Action& action);
 void add_demo(CLI::App& app, Action& action);
 void add_inspect(CLI::App& app, Action& action);
+void add_report(CLI::App& app, Action& action);
+void add_export(CLI::App& app, Action& action);
+void add_plot(CLI::App& app, Action& action);
 
 // Sets `action` to `work` when `sub` is the chosen subcommand.
 inline void on_select(CLI::App* sub, Action& action, Action work) {

@@ -15,6 +15,9 @@ namespace {
 const std::vector<papilio::cli::Registrar> k_commands = {
     papilio::cli::add_demo,
     papilio::cli::add_inspect,
+    papilio::cli::add_report,
+    papilio::cli::add_export,
+    papilio::cli::add_plot,
 };
 
 }  // namespace

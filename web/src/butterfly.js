@@ -23,7 +23,7 @@ function buildModel(rig) {
   thorax.add(meshOf(rig.meshes.body, 0x3a2a1a, false));
   const wings = wingNames.map((name, w) => {
     const node = new THREE.Group();
-    node.add(meshOf(rig.meshes[name], w < 2 ? 0x1b1b22 : 0x2a1d20, true));
+    node.add(meshOf(rig.meshes[name], w < 2 ? 0x26262e : 0x3b2a2e, true));
     thorax.add(node);
     return node;
   });
@@ -47,6 +47,18 @@ function trailLine(color) {
   g.setAttribute('position', new THREE.Float32BufferAttribute(new Float32Array(3 * 2048), 3));
   g.setDrawRange(0, 0);
   return new THREE.Line(g, new THREE.LineBasicMaterial({ color }));
+}
+
+// A virtual marker (Figure 1C): a small sphere at the marker's processed position.
+function markerSphere(color, radius) {
+  return new THREE.Mesh(new THREE.SphereGeometry(radius, 12, 8), new THREE.MeshStandardMaterial({ color }));
+}
+
+function placeAt(mesh, xyz, f) {
+  const i = Math.floor(f), j = Math.min(i + 1, xyz.length / 3 - 1), t = f - i;
+  const a = pointAt(xyz, i), b = pointAt(xyz, j) || a;
+  mesh.visible = !!a;
+  if (a) mesh.position.set(a[0] + (b[0] - a[0]) * t, a[1] + (b[1] - a[1]) * t, a[2] + (b[2] - a[2]) * t);
 }
 
 function updateTrail(line, xyz, frame, length) {
@@ -87,8 +99,9 @@ export function buildButterfly(container, data) {
   const trailFrames = Math.max(2, Math.round(trailSeconds * rig.rate_hz));
   const trails = data.markers.filter((m) => m.role !== 'other').map((m) => {
     const line = trailLine(markerColor(m.role));
-    view.scene.add(line);
-    return { line, xyz: m.processed };
+    const dot = markerSphere(markerColor(m.role), rig.forewing_span_mm * 0.03);
+    view.scene.add(line, dot);
+    return { line, dot, xyz: m.processed };
   });
   const span = rig.forewing_span_mm;
   view.camera.near = span / 100;
@@ -104,7 +117,10 @@ export function buildButterfly(container, data) {
       state.last = ms;
     }
     poseAt(rig, model, state.frame);
-    for (const t of trails) updateTrail(t.line, t.xyz, Math.floor(state.frame), trailFrames);
+    for (const t of trails) {
+      updateTrail(t.line, t.xyz, Math.floor(state.frame), trailFrames);
+      placeAt(t.dot, t.xyz, state.frame);
+    }
     // The camera follows the thorax; orbiting and zooming stay with the user.
     if (!lastTarget) view.camera.position.copy(model.thorax.position).add(offset);
     else view.camera.position.add(model.thorax.position.clone().sub(lastTarget));

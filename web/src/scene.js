@@ -38,7 +38,7 @@ export function frameBox(view, box) {
   const center = box.getCenter(new THREE.Vector3());
   const size = Math.max(box.getSize(new THREE.Vector3()).length(), 1);
   view.controls.target.copy(center);
-  view.camera.position.copy(center).add(new THREE.Vector3(0.55, 0.45, 0.8).multiplyScalar(size * 1.1));
+  view.camera.position.copy(center).add(new THREE.Vector3(0.45, 0.5, 0.75).multiplyScalar(size * 0.85));
   view.camera.near = size / 1000;
   view.camera.far = size * 100;
   view.camera.updateProjectionMatrix();

@@ -14,7 +14,8 @@ function segments(xyz, n, color, opacity) {
   }
   const g = new THREE.BufferGeometry();
   g.setAttribute('position', new THREE.Float32BufferAttribute(pos, 3));
-  const m = new THREE.LineBasicMaterial({ color, transparent: opacity < 1, opacity });
+  // depthWrite off: a line drawn later on the same path (processed over raw) stays visible.
+  const m = new THREE.LineBasicMaterial({ color, transparent: opacity < 1, opacity, depthWrite: false });
   return new THREE.LineSegments(g, m);
 }
 
@@ -41,16 +42,22 @@ export function buildTrajectories(container, data) {
   const n = data.n_frames;
   const raw = new THREE.Group(), processed = new THREE.Group(), filled = new THREE.Group();
   for (const m of data.markers) {
-    if (m.raw) raw.add(segments(m.raw, n, 0x888888, 0.9));
+    if (m.raw) raw.add(segments(m.raw, n, 0x9a9a9a, 0.8));
     processed.add(segments(m.processed, n, markerColor(m.role), 1));
     filled.add(filledPoints(m, n));
   }
   view.scene.add(raw, processed, filled);
   const box = new THREE.Box3().setFromObject(processed);
   if (!box.isEmpty()) frameBox(view, box);
-  const grid = new THREE.GridHelper(1000, 20, 0xbbbbbb, 0xdddddd);  // 50 mm squares
-  if (!box.isEmpty()) grid.position.set(box.getCenter(new THREE.Vector3()).x, box.min.y - 5, box.getCenter(new THREE.Vector3()).z);
-  view.scene.add(grid);
+  if (!box.isEmpty()) {
+    // A floor grid of 10 mm squares under the flight.
+    const size = box.getSize(new THREE.Vector3());
+    const extent = Math.ceil((Math.max(size.x, size.z) * 1.2) / 10) * 10;
+    const grid = new THREE.GridHelper(extent, extent / 10, 0xbbbbbb, 0xe2e2e2);
+    const c = box.getCenter(new THREE.Vector3());
+    grid.position.set(c.x, box.min.y - 5, c.z);
+    view.scene.add(grid);
+  }
   const toggle = (label, group, checked = true) => {
     const box_ = el('input', { type: 'checkbox' });
     box_.checked = checked;
