@@ -20,6 +20,9 @@ const std::vector<papilio::cli::Registrar> k_commands = {
     papilio::cli::add_analyze,
     papilio::cli::add_bench_fill,
     papilio::cli::add_tune,
+    papilio::cli::add_report,
+    papilio::cli::add_export,
+    papilio::cli::add_plot,
 };
 
 }  // namespace
