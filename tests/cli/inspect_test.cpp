@@ -98,3 +98,58 @@ TEST(CliInspect, TrcWithoutMarkersWarnsOnStderrOnly) {
 
 }  // namespace
 }  // namespace papilio::test
+
+#include <papilio/io/capture_io.hpp>
+
+#include "support/io_fixtures.hpp"
+
+namespace papilio::test {
+namespace {
+
+// A QTM TSV whose marker names say nothing about roles: "alpha", "beta", "gamma" (thorax, right, left).
+std::string write_anonymous_tsv(const TempDir& dir) {
+  Capture c = flapping_capture(60);
+  const char* names[] = {"alpha", "beta", "gamma"};
+  for (std::size_t m = 0; m < 3; ++m) c.marker(m) = {names[m], Role::other};
+  const auto path = dir / "anon.tsv";
+  if (!io::write_capture(path, c)) throw std::runtime_error("cannot write fixture");
+  return path.string();
+}
+
+TEST(CliInspect, MarkersMapFileAndFlagsChooseRoles) {
+  TempDir dir;
+  const std::string tsv = write_anonymous_tsv(dir);
+  write_text(dir / "map.json", R"({"thorax": "alpha", "right_wing": "gamma", "left_wing": "beta"})");
+  const CliResult r = run_papilio({"inspect", tsv, "--markers-map", (dir / "map.json").string(), "--right-wing",
+                                   "beta", "--left-wing", "gamma", "--json", "-"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto json = nlohmann::json::parse(r.out);
+  EXPECT_EQ(json["format"], "tsv");
+  EXPECT_EQ(json["markers"][0]["role"], "thorax");
+  EXPECT_EQ(json["markers"][1]["role"], "right_wing");  // the flag beats the map file
+  EXPECT_EQ(json["markers"][2]["role"], "left_wing");
+  EXPECT_EQ(r.err.find("swapped"), std::string::npos) << r.err;
+}
+
+TEST(CliInspect, GuessedRolesAreReportedOnStderr) {
+  TempDir dir;
+  const CliResult r = run_papilio({"inspect", write_anonymous_tsv(dir), "--json", "-"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("guessed roles: thorax=alpha (geometry), right_wing=beta (geometry), left_wing=gamma (geometry)"),
+            std::string::npos) << r.err;
+  EXPECT_EQ(nlohmann::json::parse(r.out)["markers"][2]["role"], "left_wing");
+}
+
+TEST(CliInspect, SwappedWingsAreWarnedAndUnknownNamesAreUsage) {
+  TempDir dir;
+  const std::string tsv = write_anonymous_tsv(dir);
+  const CliResult swapped = run_papilio({"inspect", tsv, "--thorax", "alpha", "--right-wing", "gamma", "--left-wing", "beta"});
+  ASSERT_EQ(swapped.exit_code, 0) << swapped.err;
+  EXPECT_NE(swapped.err.find("left and right look swapped"), std::string::npos) << swapped.err;
+  const CliResult unknown = run_papilio({"inspect", tsv, "--thorax", "Head"});
+  EXPECT_EQ(unknown.exit_code, 2);
+  EXPECT_NE(unknown.err.find("no marker named 'Head' for thorax (markers: alpha, beta, gamma)"), std::string::npos) << unknown.err;
+}
+
+}  // namespace
+}  // namespace papilio::test
