@@ -134,7 +134,7 @@ C3dParameterWriter build_parameters(const Capture& c, double scale, const std::v
   add_point_group(w, c, scale, data_block);
   add_other_groups(w, c);
   add_event_group(w, c);
-  detail::add_papilio_group(w, k_papilio, runs);
+  detail::add_papilio_group(w, k_papilio, runs, c.metadata);
   return w;
 }
 

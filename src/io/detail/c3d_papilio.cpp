@@ -57,6 +57,27 @@ bool apply_run(const double* v, Capture& capture) {
   return true;
 }
 
+bool is_reader_key(const std::string& key) {
+  return key == "format" || key == "source" || key == "units" || key == "processor" || key == "storage";
+}
+
+std::vector<std::string> metadata_entries(const std::map<std::string, std::string>& metadata) {
+  std::vector<std::string> entries;
+  for (const auto& [key, value] : metadata) {
+    if (is_reader_key(key) || key.find('=') != std::string::npos || entries.size() == k_runs_per_parameter) continue;
+    entries.push_back((key + "=" + value).substr(0, 255));
+  }
+  return entries;
+}
+
+void restore_metadata(const C3dParameters& params, Capture& capture) {
+  for (const std::string& entry : params.strings("PAPILIO", "METADATA")) {
+    const std::size_t eq = entry.find('=');
+    if (eq == std::string::npos || eq == 0) continue;
+    capture.metadata.emplace(entry.substr(0, eq), entry.substr(eq + 1));
+  }
+}
+
 }  // namespace
 
 std::vector<FillRun> fill_runs(const Capture& capture) {
@@ -65,7 +86,8 @@ std::vector<FillRun> fill_runs(const Capture& capture) {
   return runs;
 }
 
-void add_papilio_group(C3dParameterWriter& writer, int group_id, const std::vector<FillRun>& runs) {
+void add_papilio_group(C3dParameterWriter& writer, int group_id, const std::vector<FillRun>& runs,
+                       const std::map<std::string, std::string>& metadata) {
   writer.add_group(group_id, "PAPILIO", "papilio fill record (docs/c3d.md)");
   writer.add_strings(group_id, "VERSION", "papilio version that wrote the file",
                      {std::string("papilio ") + PAPILIO_VERSION}, true);
@@ -82,10 +104,13 @@ void add_papilio_group(C3dParameterWriter& writer, int group_id, const std::vect
     writer.add_float(group_id, runs_parameter_name(chunk), "point, first frame, frames, fill code of filled runs",
                      values, {4, values.size() / 4});
   }
+  const std::vector<std::string> entries = metadata_entries(metadata);
+  if (!entries.empty()) writer.add_strings(group_id, "METADATA", "key=value provenance", entries);
 }
 
 bool apply_papilio_group(const C3dParameters& params, Capture& capture, std::vector<std::string>& warnings) {
   if (!params.has_group("PAPILIO")) return false;
+  restore_metadata(params, capture);
   const std::vector<double> values = all_run_values(params);
   std::size_t n_bad = 0;
   for (std::size_t i = 0; i + 4 <= values.size(); i += 4) n_bad += apply_run(&values[i], capture) ? 0 : 1;

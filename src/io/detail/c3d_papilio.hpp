@@ -5,9 +5,11 @@
 //   PAPILIO:FILL_NAMES  char    [width, 10] the FillMethod code names, index = code
 //   PAPILIO:FILL_RUNS   float   [4, n <= 255] runs (point 1-based, first frame 1-based, frames, code);
 //   PAPILIO:FILL_RUNS2, FILL_RUNS3, ...  further runs, 255 per parameter (dimensions are bytes)
+//   PAPILIO:METADATA    char    [width, n] "key=value" provenance (method, parameters, seeds), when any
 // Only samples that have a position and are neither measured nor missing are listed: measured is
 // the default of a valid point, missing is the negative residual word.
 #include <cstddef>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -31,10 +33,14 @@ inline constexpr std::size_t k_runs_per_parameter = 255;
 std::vector<FillRun> fill_runs(const Capture& capture);
 
 // Adds the PAPILIO group (id `group_id`) with the runs split over FILL_RUNS, FILL_RUNS2, ...
-void add_papilio_group(C3dParameterWriter& writer, int group_id, const std::vector<FillRun>& runs);
+// and the capture's metadata (except what a reader derives from the file: format, source, units,
+// processor, storage), at most 255 entries of at most 255 characters.
+void add_papilio_group(C3dParameterWriter& writer, int group_id, const std::vector<FillRun>& runs,
+                       const std::map<std::string, std::string>& metadata);
 
 // Restores the fill record from a PAPILIO group: each listed sample that has a position gets its
-// method and, as error_mm, its residual (NaN when the residual is 0, i.e. not estimated).
+// method and, as error_mm, its residual (NaN when the residual is 0, i.e. not estimated); and the
+// metadata entries (not overriding keys the reader already set).
 // Returns false when the file has no PAPILIO group; bad runs are skipped with a warning.
 bool apply_papilio_group(const C3dParameters& params, Capture& capture, std::vector<std::string>& warnings);
 

@@ -82,6 +82,17 @@ TEST(C3dWriter, RoundTripKeepsResidualAndCameraMaskOfMeasuredSamples) {
   EXPECT_FLOAT_EQ(back.residual(31, 0), -1.0f);
 }
 
+TEST(C3dWriter, RoundTripKeepsProvenanceMetadata) {
+  Capture c = filled_capture();
+  c.metadata["method"] = "paper";
+  c.metadata["seed"] = "42";
+  c.metadata["format"] = "txt";  // what the file is, not provenance: the reader sets it
+  const Capture back = round_trip(c);
+  EXPECT_EQ(back.metadata.at("method"), "paper");
+  EXPECT_EQ(back.metadata.at("seed"), "42");
+  EXPECT_EQ(back.metadata.at("format"), "c3d");
+}
+
 TEST(C3dWriter, RoundTripKeepsEvents) {
   const Capture back = round_trip(filled_capture());
   ASSERT_EQ(back.events.size(), 2u);
