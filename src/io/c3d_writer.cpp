@@ -22,6 +22,7 @@ enum GroupId : int { k_point = 1, k_analog = 2, k_force_platform = 3, k_trial = 
 constexpr std::size_t k_max_points = 32767;   // POINT:USED is a 16-bit integer (signed for some readers)
 constexpr std::size_t k_max_names = 255;      // strings per parameter: dimensions are bytes
 constexpr std::size_t k_max_header_events = 18;
+constexpr std::size_t k_max_label_chars = 125;  // 255 labels of 125 fit one parameter record (int16 offset)
 constexpr std::size_t k_max_blocks = 255;     // the parameter header counts blocks in one byte
 
 // POINT:SCALE magnitude: the largest coordinate over 32000 (the guide's rule), raised where a
@@ -183,7 +184,8 @@ Status check_storable(const Capture& c) {
   if (c.n_markers() > k_max_points)
     return bad_data(fmt::format("C3D holds at most {} points, the capture has {}", k_max_points, c.n_markers()));
   for (const Marker& m : c.markers())
-    if (m.name.size() > 255) return bad_data("C3D point labels hold at most 255 characters: '" + m.name + "'");
+    if (m.name.size() > k_max_label_chars)
+      return bad_data(fmt::format("C3D point labels hold at most {} characters here: '{}'", k_max_label_chars, m.name));
   if (!std::isfinite(c.rate_hz()) || c.rate_hz() <= 0)
     return bad_data(fmt::format("C3D needs a positive frame rate, the capture has {}", c.rate_hz()));
   return {};

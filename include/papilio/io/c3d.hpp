@@ -53,7 +53,7 @@ Expected<Capture> parse_c3d(std::span<const std::byte> bytes, const std::string&
 // (empty), TRIAL, EVENT, MANUFACTURER and PAPILIO groups). Measured samples keep their residual
 // and camera mask (0/0 when unknown); filled samples get camera mask 0 and residual = error_mm
 // (0 when not estimated); missing samples residual -1 and xyz 0. Fails (bad_data) when the capture
-// cannot be stored: more than 65535 markers, names over 255 characters, or a fill record with
+// cannot be stored: more than 32767 markers, labels over 125 characters, or a fill record with
 // too many runs for the parameter section.
 Expected<std::string> encode_c3d(const Capture& capture);
 

@@ -263,10 +263,16 @@ void C3dParameterWriter::add_float(int group_id, const std::string& name, const 
 
 void C3dParameterWriter::add_strings(int group_id, const std::string& name, const std::string& description,
                                      const std::vector<std::string>& values, bool scalar) {
+  // A dimension is one byte and a record's next-offset a signed 16-bit number: strings are cut
+  // so that width <= 255 and width * count stays under 32000 bytes.
   std::size_t width = 1;
   for (const std::string& v : values) width = std::max(width, v.size());
+  width = std::max<std::size_t>(1, std::min({width, std::size_t(255), 32000 / std::max<std::size_t>(1, values.size())}));
   std::string data;
-  for (const std::string& v : values) data += v + std::string(width - v.size(), ' ');
+  for (const std::string& v : values) {
+    const std::string cut = v.substr(0, width);
+    data += cut + std::string(width - cut.size(), ' ');
+  }
   std::vector<std::size_t> dims = scalar ? std::vector<std::size_t>{width} : std::vector<std::size_t>{width, values.size()};
   add_record(parameter_record(group_id, name, description, -1, dims, data));
 }

@@ -74,7 +74,8 @@ class C3dParameterWriter {
                const std::vector<std::int16_t>& values, std::vector<std::size_t> dims);
   void add_float(int group_id, const std::string& name, const std::string& description,
                  const std::vector<float>& values, std::vector<std::size_t> dims);
-  // A [width, n] char array (width = longest string, at least 1), or [width] for one string when `scalar`.
+  // A [width, n] char array (width = longest string, at least 1), or [width] for one string when
+  // `scalar`. Strings are cut to keep width <= 255 and width * n < 32000 (the record offset is int16).
   void add_strings(int group_id, const std::string& name, const std::string& description,
                    const std::vector<std::string>& values, bool scalar = false);
 

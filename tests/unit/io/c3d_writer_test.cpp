@@ -143,7 +143,7 @@ TEST(C3dWriter, RejectsWhatC3dCannotHold) {
   Capture c(2, {{std::string(300, 'x'), Role::other}}, 100.0);
   auto bytes = io::encode_c3d(c);
   ASSERT_FALSE(bytes);
-  EXPECT_NE(bytes.error().message.find("at most 255 characters"), std::string::npos);
+  EXPECT_NE(bytes.error().message.find("at most 125 characters"), std::string::npos) << bytes.error().message;
 }
 
 TEST(C3dWriter, IndependentInspectorReadsTheFile) {
