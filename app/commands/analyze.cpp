@@ -5,6 +5,7 @@
 #include <papilio/pipeline/analyze_files.hpp>
 
 #include "command.hpp"
+#include "input_options.hpp"
 
 namespace papilio::cli {
 namespace {
@@ -13,8 +14,7 @@ struct AnalyzeArgs {
   std::vector<std::string> inputs;
   pipeline::AnalyzeFilesOptions options;
   std::string json, csv, series;
-  double rate_hz = 0.0;
-  std::string format;
+  InputOptions input;
 };
 
 Status run_analyze(AnalyzeArgs& args) {
@@ -23,8 +23,7 @@ Status run_analyze(AnalyzeArgs& args) {
   if (!args.json.empty()) o.json_path = args.json;
   if (!args.csv.empty()) o.csv_path = args.csv;
   if (!args.series.empty()) o.series_dir = args.series;
-  if (args.rate_hz != 0.0) o.read.rate_hz = args.rate_hz;
-  if (!args.format.empty()) o.read.format = args.format;
+  PAPILIO_TRY(o.read, to_read_options(args.input));
   PAPILIO_TRY(auto result, pipeline::analyze_files(inputs, o));
   // With --json - or --csv - stdout carries only that; the table goes to stderr.
   const bool is_stdout_taken = args.json == "-" || args.csv == "-";
@@ -44,8 +43,7 @@ void add_analyze(CLI::App& app, Action& action) {
   sub->add_option("--json", args->json, "Write every number as JSON ('-' = stdout)");
   sub->add_option("--csv", args->csv, "Write one row per flight plus mean/sd/n rows ('-' = stdout)");
   sub->add_option("--series", args->series, "Write per-flight time series and spectra CSVs into DIR");
-  sub->add_option("--rate", args->rate_hz, "Capture rate in Hz (overrides the file; txt default 500)");
-  sub->add_option("--format", args->format, "Input format (txt, tsv, csv, vicon, trc, c3d)");
+  add_input_options(sub, args->input);
   auto& a = args->options.analyze;
   sub->add_option("--body-axis-step", a.kinematics.body_axis_step_frames,
                   "Body axis r_t(i+m) - r_t(i) step m in frames")->capture_default_str();

@@ -25,11 +25,11 @@ Extremum refine(std::span<const double> y, std::size_t i) {
   return {double(i) + delta, b - 0.25 * (a - c) * delta};
 }
 
+// The whole window must lie inside the run: near an edge a dip cannot be told from a turning
+// point beyond it (and the clamped body axis of the last m frames can make one).
 bool is_window_minimum(std::span<const double> y, std::size_t i, std::size_t half) {
-  if (i == 0 || i + 1 >= y.size() || !(y[i] < y[i - 1]) || !(y[i] <= y[i + 1])) return false;
-  const std::size_t lo = i > half ? i - half : 0;
-  const std::size_t hi = std::min(y.size() - 1, i + half);
-  for (std::size_t j = lo; j <= hi; ++j)
+  if (i < half || i + half >= y.size() || !(y[i] < y[i - 1]) || !(y[i] <= y[i + 1])) return false;
+  for (std::size_t j = i - half; j <= i + half; ++j)
     if (y[j] < y[i]) return false;
   return true;
 }
