@@ -84,20 +84,8 @@ std::string csv_text(const std::string& s) {
   return out + "\"";
 }
 
-}  // namespace
-
-std::vector<Column> table_columns(const FlightMetrics& m) {
-  std::vector<Column> c = {
-      {"length_s", m.length_s},
-      {"flapping_frequency_hz", m.flapping_frequency_hz},
-      {"flapping_amplitude_deg", m.flapping_amplitude_deg},
-      {"undulation_frequency_hz", m.undulation_frequency_hz},
-      {"undulation_amplitude_mm", m.undulation_amplitude_mm},
-      {"velocity_m_s", m.velocity_m_s},
-      {"flapping_frequency_refined_hz", m.flapping_frequency_refined_hz},
-      {"flapping_amplitude_refined_deg", m.flapping_amplitude_refined_deg},
-      {"undulation_frequency_refined_hz", m.undulation_frequency_refined_hz},
-      {"undulation_amplitude_refined_mm", m.undulation_amplitude_refined_mm}};
+// Ranges as key.min / key.max, frequency sets as key.flapping ... key.roll.
+void add_body_columns(std::vector<Column>& c, const FlightMetrics& m) {
   const std::pair<const char*, const std::optional<Range>*> ranges[] = {
       {"pitch_range_deg", &m.pitch_range_deg}, {"yaw_range_deg", &m.yaw_range_deg},
       {"roll_range_deg", &m.roll_range_deg}};
@@ -113,11 +101,10 @@ std::vector<Column> table_columns(const FlightMetrics& m) {
     c.insert(c.end(), {{k + ".flapping", f->flapping}, {k + ".undulation", f->undulation},
                        {k + ".yaw", f->yaw}, {k + ".pitch", f->pitch}, {k + ".roll", f->roll}});
   }
-  c.insert(c.end(), {{"stroke_plane_angle_deg", m.stroke_plane_angle_deg},
-                     {"elevation_asymmetry_deg", m.elevation_asymmetry_deg},
-                     {"amplitude_asymmetry_deg", m.amplitude_asymmetry_deg},
-                     {"wing_phase_lag_deg", m.wing_phase_lag_deg}});
-  // The spread over wingbeats: the uncertainty of the per-wingbeat based numbers.
+}
+
+// The spread over wingbeats: the uncertainty of the numbers built from the wingbeats.
+void add_wingbeat_columns(std::vector<Column>& c, const FlightMetrics& m) {
   auto beat = [&](const char* key, bool is_sd) -> std::optional<double> {
     const auto it = m.wingbeat_spread.find(key);
     if (it == m.wingbeat_spread.end()) return std::nullopt;
@@ -130,6 +117,28 @@ std::vector<Column> table_columns(const FlightMetrics& m) {
                      {"wingbeats.amplitude_deg.sd", beat("amplitude_deg", true)},
                      {"wingbeats.stroke_plane_angle_deg.sd", beat("stroke_plane_angle_deg", true)},
                      {"wingbeats.undulation_amplitude_mm.sd", beat("undulation_amplitude_mm", true)}});
+}
+
+}  // namespace
+
+std::vector<Column> table_columns(const FlightMetrics& m) {
+  std::vector<Column> c = {
+      {"length_s", m.length_s},
+      {"flapping_frequency_hz", m.flapping_frequency_hz},
+      {"flapping_amplitude_deg", m.flapping_amplitude_deg},
+      {"undulation_frequency_hz", m.undulation_frequency_hz},
+      {"undulation_amplitude_mm", m.undulation_amplitude_mm},
+      {"velocity_m_s", m.velocity_m_s},
+      {"flapping_frequency_refined_hz", m.flapping_frequency_refined_hz},
+      {"flapping_amplitude_refined_deg", m.flapping_amplitude_refined_deg},
+      {"undulation_frequency_refined_hz", m.undulation_frequency_refined_hz},
+      {"undulation_amplitude_refined_mm", m.undulation_amplitude_refined_mm}};
+  add_body_columns(c, m);
+  c.insert(c.end(), {{"stroke_plane_angle_deg", m.stroke_plane_angle_deg},
+                     {"elevation_asymmetry_deg", m.elevation_asymmetry_deg},
+                     {"amplitude_asymmetry_deg", m.amplitude_asymmetry_deg},
+                     {"wing_phase_lag_deg", m.wing_phase_lag_deg}});
+  add_wingbeat_columns(c, m);
   return c;
 }
 
