@@ -29,7 +29,8 @@ struct Wingbeat {
 // Segments beta over frames [first, first + count), which must be free of NaN in beta, wing
 // elevations, speed and `undulation_mm` (N values: the vertical oscillation to measure per beat).
 // `frequency_hz` (the refined flapping frequency) sets the search window for the minima
-// (+-0.3 period). Returns the complete wingbeats only (none when fewer than two minima are found).
+// (+-0.3 period, which must lie inside the run). Returns the complete wingbeats only (none when
+// fewer than two minima are found).
 std::vector<Wingbeat> segment_wingbeats(const Kinematics& kinematics, std::size_t first,
                                         std::size_t count, double frequency_hz,
                                         std::span<const double> undulation_mm);
