@@ -5,6 +5,7 @@
 #include <fmt/core.h>
 
 #include <papilio/io/capture_io.hpp>
+#include <papilio/report/flight_report.hpp>
 #include <papilio/synth/synth.hpp>
 
 namespace papilio::pipeline {
@@ -75,6 +76,7 @@ Expected<DemoResult> run_demo(const DemoOptions& options) {
   result.input_path = options.out_dir / "synthetic.txt";
   result.truth_path = options.out_dir / "synthetic.truth.txt";
   result.output_path = options.out_dir / "synthetic.processed.txt";
+  result.report_path = options.out_dir / "synthetic.report.html";
   result.n_frames = flight.observed.n_frames();
   result.missing_frame_fraction = missing_frame_fraction(flight.observed);
   PAPILIO_CHECK(io::write_capture(result.input_path, flight.observed));
@@ -82,6 +84,10 @@ Expected<DemoResult> run_demo(const DemoOptions& options) {
 
   PAPILIO_TRY(result.processed, process(flight.observed, options.process));
   PAPILIO_CHECK(io::write_capture(result.output_path, result.processed.capture));
+  PAPILIO_TRY(report::ReportSummary report,
+              report::write_flight_report(result.report_path, result.processed.capture, &flight.observed,
+                                          result.input_path.string()));
+  result.report_warnings = std::move(report.warnings);
   result.comparisons.push_back({options.process.fill.method + " (this run)",
                                 truth_errors(flight.observed, result.processed.capture, flight.truth)});
   for (const std::string& method : options.compare_methods) {
@@ -108,6 +114,8 @@ std::string format_demo(const DemoResult& result) {
     for (const TruthError& e : c.markers) out += fmt::format(" {:>10.2f} {:>8.2f}", e.filled_error_mm, e.all_error_mm);
     out += '\n';
   }
+  out += "\nreport: " + result.report_path.string() + " (open it in a browser; it works offline)\n";
+  for (const std::string& w : result.report_warnings) out += "  warning: " + w + "\n";
   return out;
 }
 

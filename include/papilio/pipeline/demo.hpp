@@ -1,7 +1,7 @@
 #pragma once
 // The main job on the embedded default: a synthetic butterfly capture (about 79% of frames miss a
 // marker) is generated with its ground truth, filled and smoothed, written out, and compared with
-// the truth for each fill method.
+// the truth for each fill method; the HTML report of the result is written beside them.
 #include <cstdint>
 #include <filesystem>
 #include <string>
@@ -33,7 +33,8 @@ struct MethodComparison {
 };
 
 struct DemoResult {
-  std::filesystem::path input_path, truth_path, output_path;
+  std::filesystem::path input_path, truth_path, output_path, report_path;
+  std::vector<std::string> report_warnings;
   std::size_t n_frames = 0;
   double missing_frame_fraction = 0;  // frames where at least one marker is missing
   ProcessResult processed;            // with DemoOptions::process
