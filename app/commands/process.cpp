@@ -20,7 +20,7 @@ struct ProcessArgs {
   std::string input;
   std::string output;
   std::optional<std::string> method, params, json_out;
-  std::optional<std::size_t> step_m, sg_window, sg_order;
+  std::optional<std::size_t> step_m, sg_window, sg_order, max_gap_frames;
   bool no_smooth = false;
   bool extrapolate = false;
   InputOptions input_options;
@@ -34,6 +34,7 @@ Expected<pipeline::ProcessOptions> process_options(const ProcessArgs& args) {
   }
   if (args.method) options.fill.method = *args.method;
   if (args.step_m) options.fill.step_m = *args.step_m;
+  if (args.max_gap_frames) options.fill.max_gap_frames = *args.max_gap_frames;
   if (args.sg_window) options.smooth.window_frames = *args.sg_window;
   if (args.sg_order) options.smooth.order = *args.sg_order;
   options.smooth_enabled = !args.no_smooth;
@@ -65,13 +66,16 @@ void add_process(CLI::App& app, Action& action) {
   auto args = std::make_shared<ProcessArgs>();
   sub->add_option("input", args->input, "capture file to process")->required();
   sub->add_option("-o,--output", args->output, "processed capture (format by extension)")->required();
-  sub->add_option("--method", args->method, "fill method: " + fill::fill_method_names() + " (default paper)")
+  sub->add_option("--method", args->method, "fill method: " + fill::fill_method_names() + " (default " + fill::FillOptions{}.method + ")")
       ->type_name("NAME");
   sub->add_option("--step-m", args->step_m, "m: body axis r_t(i+m) - r_t(i), frames (default 8)")->type_name("M");
   sub->add_option("--sg-window", args->sg_window, "n: Savitzky-Golay window, odd, frames (default 19)")
       ->type_name("N");
   sub->add_option("--sg-order", args->sg_order, "k: Savitzky-Golay polynomial order, < n (default 13)")
       ->type_name("K");
+  sub->add_option("--max-gap-frames", args->max_gap_frames,
+                  "leave gaps longer than N frames missing (default 0: fill all, flag gaps longer than a wingbeat)")
+      ->type_name("N");
   sub->add_flag("--no-smooth", args->no_smooth, "skip the Savitzky-Golay smoothing");
   sub->add_flag("--extrapolate", args->extrapolate, "also fill before the first / after the last known frame");
   sub->add_option("--params", args->params, "JSON {\"method\", \"step_m\", \"sg_window\", \"sg_order\"}; flags override it")

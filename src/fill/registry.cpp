@@ -5,6 +5,8 @@
 
 #include <fmt/core.h>
 
+#include <papilio/fill/long_gaps.hpp>
+#include <papilio/fill/model_fill.hpp>
 #include <papilio/fill/spline_fill.hpp>
 #include <papilio/fill/symmetric.hpp>
 
@@ -16,6 +18,9 @@ const std::array k_methods = {
     FillMethodInfo{"paper", "the paper's method: spline for the thorax and both-wing gaps, "
                             "mirror of the other wing for one-wing gaps (Section 4.1, Eq. 1-4)",
                    &paper_fill},
+    FillMethodInfo{"papilio", "papilio's fill: mirror through the wing-vector plane plus the residual across the gap "
+                              "from interpolation and neighbouring wingbeats, with error estimates (docs/algorithms.md)",
+                   &model_fill},
     FillMethodInfo{"spline", "per-coordinate not-a-knot cubic spline of every gap (baseline)", &spline_fill},
 };
 
@@ -69,7 +74,10 @@ Status FillOptions::validate() const {
 
 Expected<FillReport> run_fill(Capture& capture, const FillOptions& options) {
   PAPILIO_CHECK(options.validate());
+  const std::vector<GapRun> gaps = missing_runs(capture);
+  const double wingbeat = wingbeat_frames(capture);
   PAPILIO_TRY(FillReport report, find_fill_method(options.method)->run(capture, options));
+  apply_long_gap_policy(capture, gaps, options.max_gap_frames, wingbeat, report);
   note_end_gaps(capture, options.extrapolate, report);
   return report;
 }

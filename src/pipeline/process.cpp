@@ -1,6 +1,7 @@
 #include <papilio/pipeline/process.hpp>
 
 #include <algorithm>
+#include <cmath>
 
 #include <fmt/core.h>
 
@@ -12,10 +13,19 @@ namespace {
 void record_parameters(Capture& capture, const ProcessOptions& options) {
   capture.metadata["method"] = options.fill.method;
   capture.metadata["step_m"] = std::to_string(options.fill.step_m);
+  capture.metadata["max_gap_frames"] = std::to_string(options.fill.max_gap_frames);
   capture.metadata["extrapolate"] = options.fill.extrapolate ? "true" : "false";
   capture.metadata["smooth"] = options.smooth_enabled ? "savgol" : "none";
   capture.metadata["sg_window"] = std::to_string(options.smooth.window_frames);
   capture.metadata["sg_order"] = std::to_string(options.smooth.order);
+}
+
+void summarize_errors(std::vector<double> errors, MarkerSummary& s) {
+  if (errors.empty()) return;
+  std::sort(errors.begin(), errors.end());
+  const std::size_t h = errors.size() / 2;
+  s.error_median_mm = errors.size() % 2 ? errors[h] : 0.5 * (errors[h - 1] + errors[h]);
+  s.error_max_mm = errors.back();
 }
 
 std::vector<MarkerSummary> summarize(const Capture& before, const Capture& after) {
@@ -23,15 +33,22 @@ std::vector<MarkerSummary> summarize(const Capture& before, const Capture& after
   for (std::size_t m = 0; m < after.n_markers(); ++m) {
     MarkerSummary& s = summary[m];
     s.name = after.marker(m).name;
+    std::vector<double> errors;
     for (std::size_t f = 0; f < after.n_frames(); ++f) {
       if (!before.is_missing(f, m)) continue;
       ++s.missing_before;
       if (after.is_missing(f, m)) ++s.still_missing;
       else ++s.filled[std::size_t(after.fill(f, m))];
+      if (!after.is_missing(f, m) && std::isfinite(after.error_mm(f, m))) errors.push_back(after.error_mm(f, m));
     }
+    summarize_errors(std::move(errors), s);
   }
   return summary;
 }
+
+std::string format_error(double mm) { return std::isfinite(mm) ? fmt::format("{:.1f}", mm) : "-"; }
+
+nlohmann::json error_json(double mm) { return std::isfinite(mm) ? nlohmann::json(mm) : nlohmann::json(nullptr); }
 
 Status check_window_fits(const Capture& capture, const ProcessOptions& options) {
   if (capture.n_frames() == 0) return bad_data("the capture has no frames");
@@ -87,11 +104,16 @@ std::string format_summary(const ProcessResult& result) {
   for (const MarkerSummary& s : result.markers) name_width = std::max(name_width, s.name.size());
   std::string out = fmt::format("{:<{}}  {:>8}", "marker", name_width, "missing");
   for (FillMethod how : shown) out += fmt::format("  {:>12}", to_string(how));
-  out += fmt::format("  {:>13}\n", "still missing");
+  const bool errors = std::any_of(result.markers.begin(), result.markers.end(),
+                                  [](const MarkerSummary& s) { return std::isfinite(s.error_max_mm); });
+  out += fmt::format("  {:>13}", "still missing");
+  out += errors ? fmt::format("  {:>14}  {:>11}\n", "est.err med mm", "est.err max") : "\n";
   for (const MarkerSummary& s : result.markers) {
     out += fmt::format("{:<{}}  {:>8}", s.name, name_width, s.missing_before);
     for (FillMethod how : shown) out += fmt::format("  {:>12}", s.filled_by(how));
-    out += fmt::format("  {:>13}\n", s.still_missing);
+    out += fmt::format("  {:>13}", s.still_missing);
+    out += errors ? fmt::format("  {:>14}  {:>11}\n", format_error(s.error_median_mm), format_error(s.error_max_mm))
+                  : "\n";
   }
   for (const std::string& note : result.notes) out += "note: " + note + "\n";
   return out;
@@ -103,10 +125,12 @@ nlohmann::json summary_json(const ProcessResult& result, const ProcessOptions& o
     nlohmann::json filled = nlohmann::json::object();
     for (FillMethod how : summary_fill_methods()) filled[std::string(to_string(how))] = s.filled_by(how);
     markers.push_back({{"name", s.name}, {"missing_before", s.missing_before}, {"filled", filled},
-                       {"still_missing", s.still_missing}});
+                       {"still_missing", s.still_missing},
+                       {"error_median_mm", error_json(s.error_median_mm)}, {"error_max_mm", error_json(s.error_max_mm)}});
   }
   const nlohmann::json parameters = {{"method", options.fill.method},
                                      {"step_m", options.fill.step_m},
+                                     {"max_gap_frames", options.fill.max_gap_frames},
                                      {"extrapolate", options.fill.extrapolate},
                                      {"smooth", options.smooth_enabled},
                                      {"sg_window", options.smooth.window_frames},

@@ -27,7 +27,8 @@ std::string write_gappy_flight(const TempDir& dir, std::size_t n_frames = 300) {
 TEST(CliProcess, FillsASharedFlightAndPrintsTheSummary) {
   TempDir dir;
   const std::string out = (dir / "out.txt").string();
-  const CliResult r = run_papilio({"process", shared_path("data/butterfly-flights/flight06.txt").string(), "-o", out});
+  const CliResult r = run_papilio({"process", shared_path("data/butterfly-flights/flight06.txt").string(), "-o", out,
+                                   "--method", "paper"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(contains(r.out, "symmetry")) << r.out;
   EXPECT_TRUE(contains(r.out, "still missing")) << r.out;
@@ -41,7 +42,8 @@ TEST(CliProcess, FillsASharedFlightAndPrintsTheSummary) {
 TEST(CliProcess, JsonOnStdoutCountsEachFillMethod) {
   TempDir dir;
   const std::string in = write_gappy_flight(dir);
-  const CliResult r = run_papilio({"process", in, "-o", (dir / "out.txt").string(), "--json", "-"});
+  const CliResult r =
+      run_papilio({"process", in, "-o", (dir / "out.txt").string(), "--method", "paper", "--json", "-"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto json = nlohmann::json::parse(r.out);  // nothing else on stdout
   EXPECT_EQ(json["parameters"]["method"], "paper");

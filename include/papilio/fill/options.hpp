@@ -9,9 +9,10 @@
 namespace papilio::fill {
 
 struct FillOptions {
-  std::string method = "paper";   // a name from fill_methods() (CLI --method)
+  std::string method = "papilio"; // a name from fill_methods() (CLI --method); "paper" = Section 4
   std::size_t step_m = 8;         // m of Section 4.1: body axis r_t(i+m) - r_t(i), >= 1 (CLI --step-m)
   double plane_height_mm = 10.0;  // h of Eq. 1: r_o = r_t + h * up, > 0
+  std::size_t max_gap_frames = 0;  // gaps longer than this stay missing, 0 = fill all (CLI --max-gap-frames)
   bool extrapolate = false;       // fill before the first / after the last measured frame (CLI --extrapolate)
   // Fails (usage) naming the CLI option: unknown method (listing the known ones), m = 0, h <= 0.
   Status validate() const;

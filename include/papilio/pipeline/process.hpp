@@ -38,6 +38,10 @@ struct MarkerSummary {
   std::size_t missing_before = 0;
   std::array<std::size_t, k_fill_method_count> filled{};  // indexed by FillMethod
   std::size_t still_missing = 0;
+  // Estimated error (Capture::error_mm) of the filled samples that have one: median and max, mm;
+  // NaN when none has an estimate.
+  double error_median_mm = k_nan;
+  double error_max_mm = k_nan;
   std::size_t filled_by(FillMethod how) const { return filled[std::size_t(how)]; }
 };
 
@@ -57,11 +61,12 @@ Expected<ProcessResult> process(Capture input, const ProcessOptions& options);
 // The fill methods that appear as columns of the summary (those that can fill a sample).
 std::vector<FillMethod> summary_fill_methods();
 
-// A plain-text table: marker, missing before, filled by each method, still missing; then notes.
+// A plain-text table: marker, missing before, filled by each method, still missing, estimated error
+// (median / max mm, when any sample has one); then notes (end gaps, long gaps, fallbacks).
 std::string format_summary(const ProcessResult& result);
 
 // {"parameters": {...}, "markers": [{"name", "missing_before", "filled": {"spline": n, ...},
-// "still_missing"}], "notes": [...]}.
+// "still_missing", "error_median_mm", "error_max_mm" (null when none)}], "notes": [...]}.
 nlohmann::json summary_json(const ProcessResult& result, const ProcessOptions& options);
 
 }  // namespace papilio::pipeline

@@ -79,7 +79,7 @@ TEST(FillRegistry, ExtrapolateFillsEndGapsMarkedExtrapolated) {
 
 TEST(FillRegistry, PaperMirrorsTheLeadingOneWingGap) {
   Capture c = gappy_flight();
-  ASSERT_TRUE(run_fill(c, FillOptions{}));
+  ASSERT_TRUE(run_fill(c, FillOptions{.method = "paper"}));
   EXPECT_EQ(c.fill(7, 2), FillMethod::symmetry);  // right wing measured there
   EXPECT_TRUE(c.is_missing(2, 2));                 // both wings missing at the start: end gap
 }

@@ -24,8 +24,14 @@ Capture gappy_flight() {
   return c;
 }
 
+ProcessOptions paper_options() {
+  ProcessOptions options;
+  options.fill.method = "paper";
+  return options;
+}
+
 TEST(Process, LeavesNoInteriorNaN) {
-  const auto result = process(gappy_flight(), ProcessOptions{});
+  const auto result = process(gappy_flight(), paper_options());
   ASSERT_TRUE(result) << result.error().message;
   for (std::size_t m = 0; m < 3; ++m) EXPECT_EQ(result->capture.missing_count(m), 0u) << m;
   EXPECT_EQ(result->markers[2].missing_before, 50u);
@@ -36,7 +42,7 @@ TEST(Process, LeavesNoInteriorNaN) {
 }
 
 TEST(Process, RecordsParametersInMetadata) {
-  ProcessOptions options;
+  ProcessOptions options = paper_options();
   options.fill.step_m = 5;
   options.smooth = {21, 3};
   const auto result = process(gappy_flight(), options);

@@ -1,0 +1,57 @@
+#pragma once
+// Estimators of a residual series across its gaps, for papilio's own fill (docs/algorithms.md,
+// "The papilio fill"). A residual d(f) (3D, mm) is the difference between a wing and a base
+// prediction of it (the mirror of the other wing, or the thorax); it is known on some frames and
+// wanted on others. Two estimators:
+//   interpolation: PCHIP of each coordinate through the known frames (held constant beyond them);
+//                  this is the fill (`combined`);
+//   periodic:      the mean of d one and two wingbeats earlier / later (fractional period, linear
+//                  between frames), plus the mismatch at the gap's edges interpolated across it.
+//                  Averaging it in made the benchmark worse (docs/algorithms.md), so it only feeds
+//                  the error estimate through its disagreement with the interpolation.
+#include <cstddef>
+#include <limits>
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace papilio::fill {
+
+// One wanted frame: the estimates and what the error model needs.
+struct ResidualEstimate {
+  Eigen::Vector3d interpolated = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
+  Eigen::Vector3d periodic = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
+  Eigen::Vector3d combined = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
+  double distance_frames = 0;  // to the nearest known frame (frames)
+  double gap_frames = 0;       // length of the run of unknown frames it lies in (frames)
+  bool has_periodic = false;
+  double residual_scale_mm = 0;  // RMS of d about its mean over the known frames within a wingbeat of the gap
+  bool from_mirror = false;      // the base is the mirrored other wing (else the spline of this wing)
+};
+
+// Residual known at frames with `known[f]`, value `d[f]` (ignored elsewhere).
+struct ResidualSeries {
+  std::vector<bool> known;
+  std::vector<Eigen::Vector3d> d;
+};
+
+// Estimates d at each frame of `wanted` (ascending frame indices, none known). `period_frames`
+// is the wingbeat in frames (NaN or < 4 disables the periodic estimator). Frames beyond the known
+// range get the nearest known value (interpolation) and a one-sided edge correction (periodic).
+// A series with no known frame gives NaN estimates.
+std::vector<ResidualEstimate> estimate_residual(const ResidualSeries& series, const std::vector<std::size_t>& wanted,
+                                                double period_frames);
+
+// The calibrated error estimate (mm) of a filled sample: about 68% of filled samples with
+// estimate e have a true error below e on the benchmark. Grows with the distance to the nearest
+// known frame (in wingbeats), the gap length, the residual's local scale and the disagreement of
+// the interpolated and periodic estimates (docs/algorithms.md gives the fit).
+double estimated_error_mm(const ResidualEstimate& estimate, double period_frames);
+
+// Wingbeat period (frames) of a series from its autocorrelation (Pearson correlation of the series
+// with itself shifted, NaN pairs skipped) over lags [min_lag, max_lag]: the first local peak at
+// least 0.8 x the highest, refined to a fraction of a frame by a parabola through it. NaN when the
+// series is shorter than max_lag + 10 or has no positive peak.
+double autocorrelation_period(const std::vector<double>& series, std::size_t min_lag, std::size_t max_lag);
+
+}  // namespace papilio::fill

@@ -1,0 +1,202 @@
+#include <papilio/fill/residual_estimate.hpp>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <iterator>
+
+#include <papilio/core/capture.hpp>
+#include <papilio/core/spline.hpp>
+
+namespace papilio::fill {
+namespace {
+
+const Eigen::Vector3d k_nan3 = Eigen::Vector3d::Constant(k_nan);
+constexpr std::size_t k_none = std::size_t(-1);
+
+// Nearest known frame at or before / at or after each frame (k_none when there is none).
+struct KnownNeighbours {
+  std::vector<std::size_t> prev, next;
+};
+
+KnownNeighbours known_neighbours(const std::vector<bool>& known) {
+  const std::size_t n = known.size();
+  KnownNeighbours kn{std::vector<std::size_t>(n, k_none), std::vector<std::size_t>(n, k_none)};
+  for (std::size_t f = 0, last = k_none; f < n; ++f) kn.prev[f] = last = known[f] ? f : last;
+  for (std::size_t f = n, last = k_none; f-- > 0;) kn.next[f] = last = known[f] ? f : last;
+  return kn;
+}
+
+// d at fractional frame g, linear between the two neighbouring frames; NaN unless both known.
+Eigen::Vector3d value_at(const ResidualSeries& s, double g) {
+  if (!(g >= 0.0)) return k_nan3;
+  const auto i = std::size_t(std::floor(g));
+  const double t = g - double(i);
+  if (i >= s.known.size() || !s.known[i]) return k_nan3;
+  if (t < 1e-9) return s.d[i];
+  if (i + 1 >= s.known.size() || !s.known[i + 1]) return k_nan3;
+  return (1.0 - t) * s.d[i] + t * s.d[i + 1];
+}
+
+// Weighted mean of d one and two periods away (weights 1 and 1/2); NaN when none is known.
+Eigen::Vector3d periodic_raw(const ResidualSeries& s, double f, double period) {
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  double weight = 0.0;
+  for (const double k : {-1.0, 1.0, -2.0, 2.0}) {
+    const Eigen::Vector3d v = value_at(s, f + k * period);
+    if (!v.allFinite()) continue;
+    const double w = std::abs(k) == 1.0 ? 1.0 : 0.5;
+    sum += w * v;
+    weight += w;
+  }
+  return weight > 0.0 ? Eigen::Vector3d(sum / weight) : k_nan3;
+}
+
+// PCHIP of each coordinate through the known frames.
+struct Interpolants {
+  std::array<PiecewiseCubic, 3> axis;
+  double first = 0, last = 0;
+};
+
+Interpolants build_interpolants(const ResidualSeries& s) {
+  std::vector<double> x;
+  std::array<std::vector<double>, 3> y;
+  for (std::size_t f = 0; f < s.known.size(); ++f) {
+    if (!s.known[f]) continue;
+    x.push_back(double(f));
+    for (int a = 0; a < 3; ++a) y[a].push_back(s.d[f][a]);
+  }
+  Interpolants in;
+  if (x.empty()) return in;
+  for (int a = 0; a < 3; ++a) in.axis[a] = make_pchip(x, y[a]);
+  in.first = x.front();
+  in.last = x.back();
+  return in;
+}
+
+Eigen::Vector3d interpolate(const Interpolants& in, double f) {
+  if (in.axis[0].empty()) return k_nan3;
+  const double t = std::clamp(f, in.first, in.last);
+  return {in.axis[0](t), in.axis[1](t), in.axis[2](t)};
+}
+
+// The periodic estimate corrected by the edge mismatch d(edge) - periodic(edge), linear across.
+Eigen::Vector3d periodic_corrected(const ResidualSeries& s, std::size_t f, std::size_t prev, std::size_t next,
+                                   double period) {
+  const Eigen::Vector3d raw = periodic_raw(s, double(f), period);
+  if (!raw.allFinite()) return k_nan3;
+  auto mismatch = [&](std::size_t e) {
+    if (e == k_none) return k_nan3;
+    const Eigen::Vector3d p = periodic_raw(s, double(e), period);
+    return p.allFinite() ? Eigen::Vector3d(s.d[e] - p) : k_nan3;
+  };
+  const Eigen::Vector3d a = mismatch(prev), b = mismatch(next);
+  if (a.allFinite() && b.allFinite()) {
+    const double t = double(f - prev) / double(next - prev);
+    return raw + (1.0 - t) * a + t * b;
+  }
+  if (a.allFinite()) return raw + a;
+  if (b.allFinite()) return raw + b;
+  return raw;
+}
+
+// RMS of d about its mean over the known frames in [first, last] (clamped); 0 when none.
+double local_scale_mm(const ResidualSeries& s, double first, double last) {
+  const auto a = std::size_t(std::max(0.0, first));
+  const std::size_t b = std::min(s.known.size() - 1, std::size_t(std::max(0.0, last)));
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  double sq = 0.0;
+  std::size_t n = 0;
+  for (std::size_t f = a; f <= b; ++f)
+    if (s.known[f]) sum += s.d[f], sq += s.d[f].squaredNorm(), ++n;
+  if (n == 0) return 0.0;
+  return std::sqrt(std::max(0.0, sq / double(n) - (sum / double(n)).squaredNorm()));
+}
+
+}  // namespace
+
+double estimated_error_mm(const ResidualEstimate& e, double period_frames) {
+  // log e = beta . features: the 68% quantile regression (pinball loss on log error) fitted on
+  // synthetic training flights (seeds 1000-1009, asymmetry none/mild/strong, protocols random30,
+  // random60, phase, both-wings; docs/algorithms.md); held-out flights are checked in
+  // tests/unit/fill/error_calibration_test.cpp.
+  static constexpr double beta[] = {-0.4058, 0.6510, 0.5105, 0.7313, 0.9447, 0.7717, 1.3768, -0.3705, -0.5492};
+  const double phase = e.distance_frames / (std::isfinite(period_frames) ? period_frames : 50.0);
+  const double spread = e.has_periodic ? (e.interpolated - e.periodic).norm() : 0.0;
+  const double mirror = e.from_mirror ? 1.0 : 0.0;
+  const double log_phase = std::log(0.02 + phase), log_scale = std::log(0.1 + e.residual_scale_mm);
+  const double features[] = {1.0,
+                             log_phase,
+                             std::log1p(spread),
+                             e.has_periodic ? 0.0 : 1.0,
+                             std::log1p(std::min(e.gap_frames, 500.0) / 50.0),
+                             log_scale,
+                             mirror,
+                             mirror * log_phase,
+                             mirror * log_scale};
+  double log_e = 0.0;
+  for (std::size_t i = 0; i < std::size(beta); ++i) log_e += beta[i] * features[i];
+  return std::exp(log_e);
+}
+
+std::vector<ResidualEstimate> estimate_residual(const ResidualSeries& series, const std::vector<std::size_t>& wanted,
+                                                double period_frames) {
+  const Interpolants in = build_interpolants(series);
+  const KnownNeighbours kn = known_neighbours(series.known);
+  const bool periodic_on = std::isfinite(period_frames) && period_frames >= 4.0;
+  std::vector<ResidualEstimate> out(wanted.size());
+  for (std::size_t i = 0; i < wanted.size(); ++i) {
+    const std::size_t f = wanted[i];
+    ResidualEstimate& e = out[i];
+    const std::size_t prev = kn.prev[f], next = kn.next[f];
+    const double dp = prev == k_none ? 1e9 : double(f - prev), dn = next == k_none ? 1e9 : double(next - f);
+    e.distance_frames = std::min(dp, dn);
+    e.gap_frames = (prev == k_none || next == k_none) ? 1e9 : double(next - prev - 1);
+    e.interpolated = interpolate(in, double(f));
+    if (periodic_on) e.periodic = periodic_corrected(series, f, prev, next, period_frames);
+    e.has_periodic = e.periodic.allFinite();
+    const double reach = std::isfinite(period_frames) ? period_frames : 50.0;
+    e.residual_scale_mm = local_scale_mm(series, (prev == k_none ? double(f) : double(prev)) - reach,
+                                         (next == k_none ? double(f) : double(next)) + reach);
+    // Measured (docs/algorithms.md): averaging in the periodic estimate made the gap error worse
+    // on the shared flights, so it only informs the error estimate through the disagreement.
+    e.combined = e.interpolated;
+  }
+  return out;
+}
+
+double autocorrelation_period(const std::vector<double>& series, std::size_t min_lag, std::size_t max_lag) {
+  if (min_lag < 2 || max_lag <= min_lag || series.size() < max_lag + 10) return k_nan;
+  // Pearson correlation of the series with itself shifted by `lag`, over the pairs both finite.
+  auto corr = [&](std::size_t lag) {
+    double sa = 0, sb = 0, saa = 0, sbb = 0, sab = 0;
+    std::size_t n = 0;
+    for (std::size_t i = 0; i + lag < series.size(); ++i) {
+      const double a = series[i], b = series[i + lag];
+      if (!std::isfinite(a) || !std::isfinite(b)) continue;
+      sa += a, sb += b, saa += a * a, sbb += b * b, sab += a * b, ++n;
+    }
+    if (n < 10) return k_nan;
+    const double cov = sab - sa * sb / double(n), va = saa - sa * sa / double(n), vb = sbb - sb * sb / double(n);
+    return va > 0 && vb > 0 ? cov / std::sqrt(va * vb) : k_nan;
+  };
+  std::vector<double> r(max_lag + 2, k_nan);
+  for (std::size_t lag = min_lag - 1; lag <= max_lag + 1; ++lag) r[lag] = corr(lag);
+  std::vector<std::size_t> peaks;
+  double top = 0.0;
+  for (std::size_t lag = min_lag; lag <= max_lag; ++lag)
+    if (r[lag] > 0.0 && r[lag] > r[lag - 1] && r[lag] >= r[lag + 1]) peaks.push_back(lag), top = std::max(top, r[lag]);
+  // The first peak nearly as high as the highest: the period, not a multiple of it.
+  std::size_t best = 0;
+  for (std::size_t lag : peaks)
+    if (r[lag] >= 0.8 * top) {
+      best = lag;
+      break;
+    }
+  if (best == 0) return k_nan;
+  const double denom = r[best - 1] - 2.0 * r[best] + r[best + 1];
+  const double shift = denom < 0.0 ? 0.5 * (r[best - 1] - r[best + 1]) / denom : 0.0;
+  return double(best) + std::clamp(shift, -0.5, 0.5);
+}
+
+}  // namespace papilio::fill

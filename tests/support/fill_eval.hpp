@@ -1,0 +1,49 @@
+#pragma once
+// A small gap benchmark for the fill tests and bench/fill_eval.cpp (until bench-fill is on main):
+// wipe out wing samples of a complete flight by a protocol close to issue 3's, refill by a named
+// method, compare with the truth over the removed samples.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <papilio/core/capture.hpp>
+
+namespace papilio::test {
+
+enum class GapKind { random30, random60, phase, both_wings };
+const char* to_string(GapKind kind);
+
+// Removed frames per wing. random30/60: left-wing gaps of 10..60 frames (never touching, none in
+// the first/last 5 frames) until >= 30% / 60% of the frames; phase: the left wing on the 30% of
+// frames with the largest summed wing height above the thorax; both_wings: both wings in
+// 10..30-frame stretches to 30%.
+struct GapLayout {
+  std::vector<bool> left, right;
+};
+GapLayout make_gap_layout(const Capture& truth, const WingSet& wings, GapKind kind, std::uint64_t seed);
+
+// A copy of `input` with the layout's samples cleared.
+Capture apply_gap_layout(const Capture& input, const WingSet& wings, const GapLayout& layout);
+
+// One removed sample: the method's error estimate (NaN if none) and its true error, mm.
+struct FilledSample {
+  double estimate_mm = 0;
+  double error_mm = 0;
+};
+
+struct GapScore {
+  double error_sum_mm = 0;
+  std::size_t removed = 0;
+  std::vector<FilledSample> samples;
+  double mean_mm() const { return removed ? error_sum_mm / double(removed) : 0.0; }
+};
+
+// Fills `input` with gaps by `method` (default FillOptions otherwise) and scores the removed wing
+// samples against `truth` (same frames and markers). Throws on a fill failure.
+GapScore score_fill(const Capture& input, const Capture& truth, GapKind kind, std::uint64_t seed,
+                    const std::string& method);
+
+// Synthetic flight (seed, asymmetry "none"/"mild"/"strong") without gaps: {observed, truth}.
+std::pair<Capture, Capture> synthetic_pair(std::uint64_t seed, const std::string& asymmetry, double duration_s = 0.5);
+
+}  // namespace papilio::test
