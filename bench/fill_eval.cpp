@@ -74,6 +74,7 @@ struct Tally {
 
 void run_set(const std::string& title, const std::vector<Flight>& flights, GapKind kind, int seeds) {
   std::map<std::string, Tally> pooled, non_mirrored;
+  std::size_t covered = 0, estimated = 0;
   fmt::print("== {} {} ({} seeds)\n{:<18}", title, to_string(kind), seeds, "flight");
   for (const auto& m : k_methods) fmt::print("{:>10}", m);
   fmt::print("\n");
@@ -81,7 +82,13 @@ void run_set(const std::string& title, const std::vector<Flight>& flights, GapKi
     fmt::print("{:<18}", fl.name);
     for (const auto& m : k_methods) {
       Tally t;
-      for (int s = 1; s <= seeds; ++s) t.add(score_fill(fl.input, fl.truth, kind, std::uint64_t(s), m));
+      for (int s = 1; s <= seeds; ++s) {
+        const GapScore score = score_fill(fl.input, fl.truth, kind, std::uint64_t(s), m);
+        t.add(score);
+        if (m != "papilio") continue;
+        for (const FilledSample& x : score.samples) covered += x.error_mm < x.estimate_mm ? 1 : 0;
+        estimated += score.samples.size();
+      }
       pooled[m].sum += t.sum, pooled[m].n += t.n;
       if (fl.non_mirrored) non_mirrored[m].sum += t.sum, non_mirrored[m].n += t.n;
       fmt::print("{:>10.3f}", t.mean());
@@ -92,7 +99,8 @@ void run_set(const std::string& title, const std::vector<Flight>& flights, GapKi
   for (const auto& m : k_methods) fmt::print("{:>10.3f}", pooled[m].mean());
   fmt::print("\n{:<18}", "NON-MIRRORED");
   for (const auto& m : k_methods) fmt::print("{:>10.3f}", non_mirrored[m].mean());
-  fmt::print("\n");
+  fmt::print("\npapilio error estimate coverage: {:.3f} of {} samples\n",
+             estimated ? double(covered) / double(estimated) : 0.0, estimated);
 }
 
 void dump_samples(const std::string& out, std::uint64_t first_seed, int count) {
