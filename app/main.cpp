@@ -14,8 +14,15 @@ namespace {
 // Every subcommand, in the order `papilio --help` lists them.
 const std::vector<papilio::cli::Registrar> k_commands = {
     papilio::cli::add_demo,
+    papilio::cli::add_synth,
     papilio::cli::add_inspect,
     papilio::cli::add_process,
+    papilio::cli::add_analyze,
+    papilio::cli::add_bench_fill,
+    papilio::cli::add_tune,
+    papilio::cli::add_report,
+    papilio::cli::add_export,
+    papilio::cli::add_plot,
 };
 
 }  // namespace

@@ -9,6 +9,7 @@
 #include <papilio/fill/model_fill.hpp>
 #include <papilio/fill/spline_fill.hpp>
 #include <papilio/fill/symmetric.hpp>
+#include <papilio/fill/xgboost_fill.hpp>
 
 namespace papilio::fill {
 namespace {
@@ -22,6 +23,8 @@ const std::array k_methods = {
                               "from interpolation and neighbouring wingbeats, with error estimates (docs/algorithms.md)",
                    &model_fill},
     FillMethodInfo{"spline", "per-coordinate not-a-knot cubic spline of every gap (baseline)", &spline_fill},
+    FillMethodInfo{"xgboost", "gradient-boosted trees learning one wing from the other in the body frame "
+                              "(baseline, Section 5.1; docs/benchmark.md)", &xgboost_method},
 };
 
 std::string frame_range(std::size_t first, std::size_t last) {

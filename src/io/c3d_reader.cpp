@@ -200,9 +200,8 @@ Capture read_capture(const C3dBytes& bytes, const detail::C3dHeader& header, con
   info.has_papilio_group = detail::apply_papilio_group(params, capture, warnings);
   info.n_invalid = stats.n_invalid;
   fill_info(params, layout, bytes.processor(), units, info);
-  const auto descriptions = params.string_list("POINT", "DESCRIPTIONS");
-  for (std::size_t p = 0; p < capture.n_markers() && p < descriptions.size(); ++p)
-    if (!descriptions[p].empty()) capture.metadata["description:" + capture.marker(p).name] = descriptions[p];
+  info.point_descriptions = params.string_list("POINT", "DESCRIPTIONS");
+  info.point_descriptions.resize(capture.n_markers());
   capture.metadata["format"] = "c3d";
   capture.metadata["units"] = units.empty() ? "mm" : units;
   capture.metadata["processor"] = info.processor;
@@ -232,6 +231,16 @@ Expected<Capture> parse_c3d(std::span<const std::byte> bytes, const std::string&
   capture.warnings = warnings;
   out.warnings = warnings;
   return capture;
+}
+
+Expected<Capture> parse_c3d_file(std::string_view bytes, const std::string& source, std::optional<double> rate_hz) {
+  auto capture = parse_c3d(std::as_bytes(std::span<const char>(bytes.data(), bytes.size())), source);
+  if (capture && rate_hz) capture->set_rate_hz(*rate_hz);
+  return capture;
+}
+
+bool sniff_c3d(std::string_view head) {
+  return head.size() >= 2 && std::uint8_t(head[0]) >= 1 && std::uint8_t(head[0]) < 0x20 && std::uint8_t(head[1]) == 0x50;
 }
 
 }  // namespace papilio::io
