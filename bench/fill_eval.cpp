@@ -18,7 +18,7 @@ using namespace papilio::test;
 
 namespace {
 
-const std::vector<std::string> k_methods = {"paper", "spline", "papilio"};
+const std::vector<std::string> k_methods = {"paper", "spline", "xgboost", "papilio"};
 
 struct Flight {
   std::string name;
