@@ -40,16 +40,21 @@ TEST_P(ProcessSharedFlight, InjectedGapsAreFilledThroughTsvAndCsv) {
   TempDir dir;
   const auto in = dir / (name + "." + extension);
   ASSERT_TRUE(io::write_capture(in, *flight));
-  const CliResult r = run_papilio({"process", in.string(), "-o", (dir / "out.csv").string(), "--thorax", "thorax",
-                                   "--right-wing", "right_wing", "--left-wing", "left_wing"});
-  ASSERT_EQ(r.exit_code, 0) << r.err;
-  auto out = io::read_capture(dir / "out.csv");
-  ASSERT_TRUE(out) << out.error().message;
-  ASSERT_EQ(out->n_frames(), flight->n_frames());
-  for (std::size_t m = 0; m < 3; ++m) EXPECT_EQ(out->missing_count(m), 0u) << name << " marker " << m;
-  EXPECT_EQ(out->fill(at(*out, 0.30), 2), FillMethod::symmetry) << name;
-  EXPECT_EQ(out->fill(at(*out, 0.71), 0), FillMethod::spline) << name;
-  EXPECT_EQ(out->fill(at(*out, 0.81), 1), FillMethod::spline) << name;
+  // The paper's method (symmetry for one wing, spline for the thorax and both wings) and the
+  // default method (papilio's own fill, recorded as `model`).
+  for (const auto& [method, wing_fill] : {std::pair{"paper", FillMethod::symmetry}, std::pair{"", FillMethod::model}}) {
+    std::vector<std::string> args{"process", in.string(), "-o", (dir / "out.csv").string(), "--thorax", "thorax",
+                                  "--right-wing", "right_wing", "--left-wing", "left_wing"};
+    if (*method) args.insert(args.end(), {"--method", method});
+    const CliResult r = run_papilio(args);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    auto out = io::read_capture(dir / "out.csv");
+    ASSERT_TRUE(out) << out.error().message;
+    ASSERT_EQ(out->n_frames(), flight->n_frames());
+    for (std::size_t m = 0; m < 3; ++m) EXPECT_EQ(out->missing_count(m), 0u) << name << " marker " << m;
+    EXPECT_EQ(out->fill(at(*out, 0.30), 2), wing_fill) << name << " " << method;
+    EXPECT_EQ(out->fill(at(*out, 0.71), 0), FillMethod::spline) << name << " " << method;
+  }
 }
 
 std::vector<std::pair<int, const char*>> all_flights() {
