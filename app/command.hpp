@@ -26,6 +26,7 @@ void add_tune(CLI::App& app, Action& action);
 void add_report(CLI::App& app, Action& action);
 void add_export(CLI::App& app, Action& action);
 void add_plot(CLI::App& app, Action& action);
+void add_batch(CLI::App& app, Action& action);
 
 // Sets `action` to `work` when `sub` is the chosen subcommand.
 inline void on_select(CLI::App* sub, Action& action, Action work) {

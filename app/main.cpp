@@ -23,6 +23,7 @@ const std::vector<papilio::cli::Registrar> k_commands = {
     papilio::cli::add_report,
     papilio::cli::add_export,
     papilio::cli::add_plot,
+    papilio::cli::add_batch,
 };
 
 }  // namespace
