@@ -128,7 +128,7 @@ Status process_file(const BatchOptions& options, BatchFileResult& file) {
   nlohmann::ordered_json record = {{"input", file.input.string()}, {"flight", file.flight},
                                    {"columns", columns_json(file.columns)},
                                    {"process", summary_json(processed, options.process)}};
-  PAPILIO_CHECK(write_file_atomic(outputs[1], record.dump(2) + "\n"));
+  PAPILIO_CHECK(write_file_atomic(outputs[1], record.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) + "\n"));
   if (options.report) {
     PAPILIO_TRY(const auto summary,
                 report::write_flight_report(outputs[2], processed.capture, &raw, file.input.string()));
@@ -193,7 +193,7 @@ void run_all(const BatchOptions& options, BatchResult& result, const BatchProgre
 Status write_summaries(const BatchOptions& options, BatchResult& result) {
   const fs::path json_path = options.out_dir / "summary.json";
   const fs::path csv_path = options.out_dir / "summary.csv";
-  PAPILIO_CHECK(write_file_atomic(json_path, batch_summary_json(result, options).dump(2) + "\n"));
+  PAPILIO_CHECK(write_file_atomic(json_path, batch_summary_json(result, options).dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) + "\n"));
   PAPILIO_CHECK(write_file_atomic(csv_path, batch_summary_csv(result)));
   result.summaries = {json_path, csv_path};
   return {};
