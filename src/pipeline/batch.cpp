@@ -158,7 +158,13 @@ void run_one(const BatchOptions& options, BatchFileResult& file) {
   } catch (const std::exception& e) {
     status = bad_data(fmt::format("{}: internal error: {}", file.input.string(), e.what()));
   }
-  if (!status) file.status = BatchStatus::failed, file.message = status.error().message, file.columns.clear();
+  if (!status) {
+    file.status = BatchStatus::failed;
+    file.columns.clear();
+    file.message = status.error().message;  // every message names the file
+    if (file.message.find(file.input.string()) == std::string::npos)
+      file.message = file.input.string() + ": " + file.message;
+  }
   file.seconds = std::chrono::duration<double>(Clock::now() - start).count();
 }
 
