@@ -27,10 +27,10 @@ row() {  # label input
 for f in "$here"/../shared/data/butterfly-flights/flight*.txt; do row "$(basename "$f")" "$f"; done
 for n in "${frames[@]}"; do
   big="$work/synth_$n.txt"
-  chunk=1000000; made=0; : > "$big"   # 1e6 frames = 2000 s at 500 Hz, under synth's cap
+  chunk=1000000; made=0; : > "$big"   # 1e6 frames = 500 s at 2000 Hz (synth caps a file at 600 s)
   while (( made < n )); do
     take=$(( n - made < chunk ? n - made : chunk ))
-    "$papilio" synth -o "$work/chunk.txt" --rate 500 --duration-s "$(( take / 500 ))" --seed $(( made + 1 )) >/dev/null 2>&1
+    "$papilio" synth -o "$work/chunk.txt" --rate 2000 --duration-s "$(( take / 2000 ))" --seed $(( made + 1 )) >/dev/null 2>&1
     cat "$work/chunk.txt" >> "$big"; made=$(( made + take ))
   done
   row "synthetic $n frames" "$big"
