@@ -21,7 +21,7 @@ row() {  # label input
   read -r p_s p_kb < <(measure "$papilio" process "$2" -o "$work/p.txt")
   read -r r_s r_kb < <(measure "$python" "$here/bench/reference.py" "$2" "$work/r.txt")
   printf '%-26s papilio %8.2f s %8d kB   reference %8.2f s %8d kB   ratio %6.1fx\n' \
-    "$1" "$p_s" "$p_kb" "$r_s" "$r_kb" "$(echo "$r_s / ($p_s + 0.005)" | bc -l)"
+    "$1" "$p_s" "$p_kb" "$r_s" "$r_kb" "$(awk -v r="$r_s" -v p="$p_s" 'BEGIN { print r / (p + 0.005) }')"
 }
 
 for f in "$here"/../shared/data/butterfly-flights/flight*.txt; do row "$(basename "$f")" "$f"; done
@@ -31,7 +31,8 @@ for n in "${frames[@]}"; do
   while (( made < n )); do
     take=$(( n - made < chunk ? n - made : chunk ))
     "$papilio" synth -o "$work/chunk.txt" --rate 2000 --duration-s "$(( take / 2000 ))" --seed $(( made + 1 )) >/dev/null 2>&1
-    cat "$work/chunk.txt" >> "$big"; made=$(( made + take ))
+    if (( made == 0 )); then cat "$work/chunk.txt"; else grep -v "^#" "$work/chunk.txt"; fi >> "$big"
+    made=$(( made + take ))
   done
   row "synthetic $n frames" "$big"
 done
