@@ -2,6 +2,7 @@
 // status and a message naming what was wrong; none may crash. See docs/robustness.md.
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <fstream>
 
 #include "support/cli.hpp"
@@ -118,6 +119,27 @@ TEST(CliHostile, TsvFrameCountDisagreeingWithRowsReadsTheRowsWithAWarning) {
   const auto r = process(dir / "m.tsv", dir);
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(contains(r.err, "NO_OF_FRAMES says 50 but 179 frames are present")) << r.err;
+}
+
+// Sets the int16 value of the scalar C3D parameter `name` (first match after the header block).
+void patch_c3d_parameter(std::string& bytes, const std::string& name, std::uint16_t value) {
+  const std::size_t at = bytes.find(name, 512);
+  ASSERT_NE(at, std::string::npos) << name;
+  const std::size_t data = at + name.size() + 4;  // offset (2), type (1), ndims (1)
+  bytes[data] = char(value & 0xff);
+  bytes[data + 1] = char(value >> 8);
+}
+
+TEST(CliHostile, AC3dClaimingGigabytesFailsCleanlyWithoutAllocatingThem) {
+  TempDir dir;
+  ASSERT_EQ(run_papilio({"process", flight_path(6).string(), "-o", (dir / "small.c3d").string()}).exit_code, 0);
+  std::string bytes = read_text(dir / "small.c3d");
+  patch_c3d_parameter(bytes, "FRAMES", 32767);
+  patch_c3d_parameter(bytes, "USED", 32767);  // 32767 points x 32767 frames x 16 bytes = 17 GB
+  write_text(dir / "claim.c3d", bytes);
+  const auto r = process(dir / "claim.c3d", dir);
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_TRUE(contains(r.err, "claim.c3d")) << r.err;
 }
 
 }  // namespace
