@@ -9,6 +9,8 @@
 #include <papilio/analyze/series_csv.hpp>
 #include <papilio/core/atomic_file.hpp>
 
+#include "pipeline/detail/output_names.hpp"
+
 namespace papilio::pipeline {
 namespace {
 
@@ -25,19 +27,6 @@ Status check_outputs(const std::vector<std::filesystem::path>& inputs, const Ana
   return {};
 }
 
-// Series file stems: the input's stem, made unique with -2, -3, ... when two inputs share one.
-std::vector<std::string> unique_stems(const std::vector<std::filesystem::path>& inputs) {
-  std::set<std::string> used;
-  std::vector<std::string> stems;
-  for (const auto& input : inputs) {
-    std::string stem = input.stem().string();
-    for (int n = 2; used.count(stem); ++n) stem = input.stem().string() + "-" + std::to_string(n);
-    used.insert(stem);
-    stems.push_back(stem);
-  }
-  return stems;
-}
-
 Status write_outputs(const std::vector<std::filesystem::path>& inputs, const AnalyzeFilesOptions& o,
                      AnalyzeFilesResult& result) {
   const auto metrics = metrics_of(result.flights);
@@ -46,7 +35,7 @@ Status write_outputs(const std::vector<std::filesystem::path>& inputs, const Ana
   for (const auto* out : {&o.json_path, &o.csv_path})
     if (*out && out->value() != "-") result.written.push_back(out->value());
   if (!o.series_dir) return {};
-  const auto stems = unique_stems(inputs);
+  const auto stems = detail::unique_stems(inputs);
   for (std::size_t f = 0; f < result.flights.size(); ++f) {
     PAPILIO_TRY(auto paths, analyze::write_series(result.flights[f], *o.series_dir, stems[f]));
     result.written.insert(result.written.end(), paths.begin(), paths.end());

@@ -15,6 +15,8 @@
 #include <papilio/core/atomic_file.hpp>
 #include <papilio/report/flight_report.hpp>
 
+#include "pipeline/detail/output_names.hpp"
+
 namespace papilio::pipeline {
 namespace fs = std::filesystem;
 namespace {
@@ -60,19 +62,6 @@ Status add_pattern(const std::string& pattern, std::vector<fs::path>& out) {
     else out.push_back(m);
   }
   return {};
-}
-
-// Output stems: the input's stem, made unique with -2, -3, ... when two inputs share one.
-std::vector<std::string> unique_stems(const std::vector<fs::path>& inputs) {
-  std::set<std::string> used;
-  std::vector<std::string> stems;
-  for (const auto& input : inputs) {
-    std::string stem = input.stem().string();
-    for (int n = 2; used.count(stem); ++n) stem = input.stem().string() + "-" + std::to_string(n);
-    used.insert(stem);
-    stems.push_back(stem);
-  }
-  return stems;
 }
 
 std::vector<fs::path> planned_outputs(const fs::path& out_dir, const std::string& stem, bool report) {
@@ -246,7 +235,7 @@ Expected<BatchResult> run_batch(const std::vector<fs::path>& inputs, const Batch
   if (!fs::is_directory(options.out_dir, ec))
     return io_error(fmt::format("{}: cannot create the output folder", options.out_dir.string()));
   BatchResult result;
-  const auto stems = unique_stems(inputs);
+  const auto stems = detail::unique_stems(inputs);
   for (std::size_t i = 0; i < inputs.size(); ++i) {
     BatchFileResult file;
     file.input = inputs[i];
