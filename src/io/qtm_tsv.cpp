@@ -170,15 +170,7 @@ Expected<std::string> format_qtm_tsv(const Capture& capture) {
   fmt::format_to(it, "\nFrame\tTime");
   for (const Marker& m : capture.markers()) fmt::format_to(it, "\t{0} X\t{0} Y\t{0} Z", m.name);
   out.push_back('\n');
-  for (std::size_t f = 0; f < capture.n_frames(); ++f) {
-    fmt::format_to(it, "{}\t{}", f + 1, double(f) / capture.rate_hz());
-    for (std::size_t m = 0; m < capture.n_markers(); ++m)
-      for (int axis = 0; axis < 3; ++axis) {
-        out.push_back('\t');
-        detail::append_number(out, capture.series(m, axis)[f], "");
-      }
-    out.push_back('\n');
-  }
+  detail::append_tab_rows(out, capture);
   return detail::to_string(out);
 }
 

@@ -176,15 +176,7 @@ Expected<std::string> format_trc(const Capture& capture) {
   out.append(std::string_view("\n\t"));
   for (std::size_t m = 1; m <= capture.n_markers(); ++m) fmt::format_to(it, "\tX{0}\tY{0}\tZ{0}", m);
   out.append(std::string_view("\n\n"));
-  for (std::size_t f = 0; f < n; ++f) {
-    fmt::format_to(it, "{}\t{}", f + 1, double(f) / capture.rate_hz());
-    for (std::size_t m = 0; m < capture.n_markers(); ++m)
-      for (int axis = 0; axis < 3; ++axis) {
-        out.push_back('\t');
-        detail::append_number(out, capture.series(m, axis)[f], "");
-      }
-    out.push_back('\n');
-  }
+  detail::append_tab_rows(out, capture);
   return detail::to_string(out);
 }
 
