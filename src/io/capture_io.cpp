@@ -2,6 +2,7 @@
 
 #include <array>
 #include <cmath>
+#include <map>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -35,6 +36,37 @@ Status check_role_markers_seen(const Capture& capture, const std::string& source
     if (!is_fill_role(marker.role) || capture.missing_count(m) < capture.n_frames()) continue;
     return bad_data(fmt::format("{}: marker '{}' ({}) is missing in every frame", source, marker.name,
                                 to_string(marker.role)));
+  }
+  return {};
+}
+
+// Largest coordinate magnitude accepted, mm (1000 km). Anything beyond is a corrupt value, not a
+// position, and would overflow the squares and cross products of the fill (1e308^2 = inf).
+constexpr double k_max_plausible_mm = 1e9;
+
+// Fails (bad_data) on the first infinite or implausibly large coordinate, naming marker and frame.
+Status check_plausible_positions(const Capture& capture, const std::string& source) {
+  for (std::size_t m = 0; m < capture.n_markers(); ++m)
+    for (int axis = 0; axis < 3; ++axis) {
+      const std::span<const double> s = capture.series(m, axis);
+      for (std::size_t f = 0; f < s.size(); ++f)
+        if (!std::isnan(s[f]) && !(std::abs(s[f]) <= k_max_plausible_mm))
+          return bad_data(fmt::format("{}: frame {}: marker '{}' {}: coordinate {} mm is not a position "
+                                      "(|value| must be at most {:g} mm)",
+                                      source, f + 1, capture.marker(m).name, "xyz"[axis], s[f], k_max_plausible_mm));
+    }
+  return {};
+}
+
+// Fails (bad_data) when two markers share a name: roles, marker maps and outputs address markers
+// by name, so a duplicate would silently pick one of them.
+Status check_unique_names(const Capture& capture, const std::string& source) {
+  std::map<std::string, std::size_t> seen;
+  for (std::size_t m = 0; m < capture.n_markers(); ++m) {
+    const auto [it, fresh] = seen.emplace(capture.marker(m).name, m);
+    if (!fresh)
+      return bad_data(fmt::format("{}: marker name '{}' is used twice (markers {} and {}); names must be unique",
+                                  source, it->first, it->second + 1, m + 1));
   }
   return {};
 }
@@ -135,6 +167,8 @@ Expected<Capture> read_capture(const fs::path& path, const ReadOptions& options)
   const std::string_view head = std::string_view(bytes).substr(0, 4096);
   PAPILIO_TRY(const FormatEntry* format, choose_reader(source, extension_of(path), head, options.format));
   PAPILIO_TRY(Capture capture, format->parse(bytes, source, options.rate_hz));
+  PAPILIO_CHECK(check_unique_names(capture, source));
+  PAPILIO_CHECK(check_plausible_positions(capture, source));
   capture.metadata["format"] = std::string(format->name);
   capture.metadata["source"] = source;
   if (!format->has_inline_fill) load_sidecar_if_present(path, capture);

@@ -139,7 +139,31 @@ TEST(CliHostile, AC3dClaimingGigabytesFailsCleanlyWithoutAllocatingThem) {
   write_text(dir / "claim.c3d", bytes);
   const auto r = process(dir / "claim.c3d", dir);
   EXPECT_EQ(r.exit_code, 1) << r.err;
-  EXPECT_TRUE(contains(r.err, "claim.c3d")) << r.err;
+  EXPECT_TRUE(contains(r.err, "frames of 32767 points are declared")) << r.err;
+  EXPECT_TRUE(contains(r.err, "corrupt")) << r.err;
+}
+
+TEST(CliHostile, AHugeCoordinateIsRejectedNamingFrameAndMarker) {
+  TempDir dir;
+  write_text(dir / "huge.txt", "1\t2\t3\t4\t5\t6\t7\t8\t9\n1\t2\t3\t4\t1e308\t6\t7\t8\t9\n");
+  const auto r = process(dir / "huge.txt", dir);
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_TRUE(contains(r.err, "huge.txt: frame 2: marker 'right_wing' y: coordinate 1e+308 mm is not a position"))
+      << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "out.txt"));
+}
+
+TEST(CliHostile, DuplicateMarkerNamesAreRejected) {
+  TempDir dir;
+  ASSERT_EQ(run_papilio({"process", flight_path(6).string(), "-o", (dir / "a.csv").string()}).exit_code, 0);
+  std::string text = read_text(dir / "a.csv");
+  const std::size_t header_end = text.find('\n');
+  for (std::size_t at = text.find("left_wing_"); at < header_end; at = text.find("left_wing_", at))
+    text.replace(at, 9, "thorax");
+  write_text(dir / "dup.csv", text);
+  const auto r = process(dir / "dup.csv", dir);
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_TRUE(contains(r.err, "dup.csv: marker name 'thorax' is used twice (markers 1 and 3)")) << r.err;
 }
 
 }  // namespace

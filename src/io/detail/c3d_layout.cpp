@@ -125,16 +125,24 @@ void resolve_frames(const C3dHeader& header, const C3dParameters& params, C3dLay
 }
 
 // Frames whose bytes are all present; a shorter data section than announced is warned about.
-void count_present_frames(const C3dBytes& bytes, C3dLayout& layout, std::vector<std::string>& warnings) {
+// Not even one whole frame when frames are declared means the counts themselves are corrupt (a
+// header claiming gigabytes in a small file): an error, not an empty capture.
+Status count_present_frames(const C3dBytes& bytes, C3dLayout& layout, std::vector<std::string>& warnings) {
   layout.n_frames = layout.n_frames_declared;
-  if (layout.frame_bytes() == 0) return;
+  if (layout.frame_bytes() == 0) return {};
   const std::size_t available = bytes.size() > layout.data_offset() ? bytes.size() - layout.data_offset() : 0;
   const std::size_t present = available / layout.frame_bytes();
+  if (present == 0 && layout.n_frames_declared > 0)
+    return bad_data(fmt::format("{} frames of {} points are declared ({} bytes per frame, {:.3g} GB in all) but "
+                                "the data section holds only {} bytes: the header or POINT parameters are corrupt",
+                                layout.n_frames_declared, layout.n_points, layout.frame_bytes(),
+                                double(layout.frame_bytes()) * double(layout.n_frames_declared) / 1e9, available));
   if (present < layout.n_frames_declared) {
     warnings.push_back(fmt::format("the file ends after {} of {} frames; read the {} present", present,
                                    layout.n_frames_declared, present));
     layout.n_frames = present;
   }
+  return {};
 }
 
 void check_analog(const C3dHeader& header, const C3dParameters& params, const C3dLayout& layout,
@@ -178,7 +186,7 @@ Expected<C3dLayout> resolve_layout(const C3dBytes& bytes, const C3dHeader& heade
   PAPILIO_TRY(layout.data_block, resolve_data_block(bytes, header, params, warnings));
   resolve_frames(header, params, layout, warnings);
   check_analog(header, params, layout, warnings);
-  count_present_frames(bytes, layout, warnings);
+  PAPILIO_CHECK(count_present_frames(bytes, layout, warnings));
   return layout;
 }
 
