@@ -1,9 +1,12 @@
 // papilio process IN -o OUT: the paper's processing (Section 4.1-4.2): fill the gaps, smooth, write,
 // and print per marker what was missing, how it was filled and what is still missing.
+#include <chrono>
 #include <iostream>
 #include <memory>
 #include <optional>
 #include <string>
+
+#include <nlohmann/json.hpp>
 
 #include <papilio/core/atomic_file.hpp>
 #include <papilio/fill/registry.hpp>
@@ -22,6 +25,7 @@ struct ProcessArgs {
   std::optional<std::string> method, params, json_out;
   std::optional<std::size_t> step_m, sg_window, sg_order, max_gap_frames;
   bool no_smooth = false;
+  bool timings = false;
   bool extrapolate = false;
   InputOptions input_options;
 };
@@ -43,15 +47,26 @@ Expected<pipeline::ProcessOptions> process_options(const ProcessArgs& args) {
   return options;
 }
 
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
 Status run_process(const ProcessArgs& args) {
   PAPILIO_CHECK(check_not_same_file(args.input, args.output));
   if (args.json_out && *args.json_out != "-") PAPILIO_CHECK(check_not_same_file(args.input, *args.json_out));
   PAPILIO_TRY(const pipeline::ProcessOptions options, process_options(args));
   PAPILIO_TRY(const io::ReadOptions read_options, to_read_options(args.input_options));
+  const auto read_start = std::chrono::steady_clock::now();
   PAPILIO_TRY(Capture capture, io::read_capture(args.input, read_options));
+  const double read_s = seconds_since(read_start);
   print_warnings(capture.warnings);
   PAPILIO_TRY(const pipeline::ProcessResult result, pipeline::process(std::move(capture), options));
+  const auto write_start = std::chrono::steady_clock::now();
   PAPILIO_CHECK(io::write_capture(args.output, result.capture));
+  if (args.timings)
+    std::cerr << nlohmann::json{{"read_s", read_s}, {"fill_s", result.seconds.fill_s},
+                                {"smooth_s", result.seconds.smooth_s}, {"write_s", seconds_since(write_start)}}.dump()
+              << "\n";
   const bool json_to_stdout = args.json_out && *args.json_out == "-";
   (json_to_stdout ? std::cerr : std::cout) << pipeline::format_summary(result);
   if (args.json_out)
@@ -77,6 +92,7 @@ void add_process(CLI::App& app, Action& action) {
                   "leave gaps longer than N frames missing (default 0: fill all, flag gaps longer than a wingbeat)")
       ->type_name("N");
   sub->add_flag("--no-smooth", args->no_smooth, "skip the Savitzky-Golay smoothing");
+  sub->add_flag("--timings", args->timings, "print the stage times (read, fill, smooth, write; s) as JSON on stderr");
   sub->add_flag("--extrapolate", args->extrapolate, "also fill before the first / after the last known frame");
   sub->add_option("--params", args->params, "JSON {\"method\", \"step_m\", \"sg_window\", \"sg_order\"}; flags override it")
       ->type_name("FILE");

@@ -6,6 +6,10 @@
 #include <iostream>
 #include <sstream>
 
+#include <cerrno>
+#include <cstring>
+
+#include <fcntl.h>
 #include <unistd.h>
 
 namespace papilio {
@@ -29,6 +33,60 @@ Status check_writable_target(const fs::path& path) {
 }
 
 }  // namespace
+
+Expected<AtomicFile> AtomicFile::create(const fs::path& path) {
+  if (path == "-") return AtomicFile(path, {}, STDOUT_FILENO);
+  PAPILIO_CHECK(check_writable_target(path));
+  fs::path tmp = temporary_beside(path);
+  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
+  if (fd < 0) return io_error(path.string() + ": cannot write (" + std::strerror(errno) + ")");
+  return AtomicFile(path, std::move(tmp), fd);
+}
+
+AtomicFile::AtomicFile(AtomicFile&& other) noexcept
+    : m_path(std::move(other.m_path)), m_tmp(std::move(other.m_tmp)), m_fd(other.m_fd), m_committed(other.m_committed) {
+  other.m_fd = -1;
+  other.m_committed = true;
+}
+
+AtomicFile::~AtomicFile() {
+  if (m_fd < 0 || m_fd == STDOUT_FILENO) return;
+  ::close(m_fd);
+  if (!m_committed) {
+    std::error_code ec;
+    fs::remove(m_tmp, ec);
+  }
+}
+
+Status AtomicFile::write(std::string_view bytes) {
+  if (m_fd == STDOUT_FILENO) std::cout.flush();  // keep order with text already sent through std::cout
+  while (!bytes.empty()) {
+    const ssize_t n = ::write(m_fd, bytes.data(), bytes.size());
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) return io_error(m_path.string() + ": write failed (" + std::strerror(n < 0 ? errno : ENOSPC) + ")");
+    bytes.remove_prefix(std::size_t(n));
+  }
+  return {};
+}
+
+Status AtomicFile::commit() {
+  if (m_fd == STDOUT_FILENO) return {};
+  if (::close(m_fd) != 0) {
+    m_fd = -1;
+    std::error_code ec;
+    fs::remove(m_tmp, ec);
+    return io_error(m_path.string() + ": write failed (disk full?)");
+  }
+  m_fd = -1;
+  std::error_code ec;
+  fs::rename(m_tmp, m_path, ec);
+  if (ec) {
+    fs::remove(m_tmp, ec);
+    return io_error(m_path.string() + ": cannot rename temporary file into place: " + ec.message());
+  }
+  m_committed = true;
+  return {};
+}
 
 Status write_file_atomic(const fs::path& path, const std::function<Status(std::ostream&)>& writer) {
   if (path == "-") {

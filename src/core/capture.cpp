@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cassert>
+#include <cmath>
 
 namespace papilio {
 
@@ -12,6 +13,32 @@ Capture::Capture(std::size_t n_frames, std::vector<Marker> markers, double rate_
       m_xyz(m_markers.size() * 3 * n_frames, k_nan),
       m_fill(m_markers.size() * n_frames, FillMethod::missing),
       m_error_mm(m_markers.size() * n_frames, float(k_nan)) {}
+
+Capture::Capture(std::size_t n_frames, std::vector<Marker> markers, double rate_hz, std::vector<double> xyz_mm,
+                 std::size_t* n_partial)
+    : m_n_frames(n_frames),
+      m_rate_hz(rate_hz),
+      m_markers(std::move(markers)),
+      m_xyz(std::move(xyz_mm)),
+      m_fill(m_markers.size() * n_frames, FillMethod::measured),
+      m_error_mm(m_markers.size() * n_frames, float(k_nan)) {
+  assert(m_xyz.size() == m_markers.size() * 3 * n_frames);
+  std::size_t partial = 0;
+  for (std::size_t m = 0; m < m_markers.size(); ++m) {
+    double* x = m_xyz.data() + m * 3 * n_frames;
+    double* y = x + n_frames;
+    double* z = y + n_frames;
+    FillMethod* fill = m_fill.data() + m * n_frames;
+    for (std::size_t f = 0; f < n_frames; ++f) {
+      const int n_nan = int(std::isnan(x[f])) + int(std::isnan(y[f])) + int(std::isnan(z[f]));
+      if (n_nan == 0) continue;
+      partial += n_nan < 3 ? 1 : 0;
+      x[f] = y[f] = z[f] = k_nan;
+      fill[f] = FillMethod::missing;
+    }
+  }
+  if (n_partial) *n_partial = partial;
+}
 
 std::optional<std::size_t> Capture::find_role(Role role) const {
   for (std::size_t m = 0; m < m_markers.size(); ++m)

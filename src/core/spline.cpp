@@ -180,26 +180,63 @@ FiniteRange finite_range(std::span<const double> series) {
   return r;
 }
 
-std::size_t fill_gaps(std::span<double> series, bool extrapolate, Interpolant how) {
-  std::vector<double> x, y, query;
-  for (std::size_t i = 0; i < series.size(); ++i) {
-    if (std::isnan(series[i])) continue;
-    x.push_back(double(i));
-    y.push_back(series[i]);
+namespace {
+
+// Knots each side of a gap in the local spline. A cubic spline's dependence on a knot decays by
+// 2 - sqrt(3) ~ 0.27 per knot of distance, so 32 knots reproduce the spline through all knots to
+// ~1e-18 of the data's scale (the test checks 1e-9 mm), and the cost follows the gaps, not the
+// capture's length. PCHIP is local (one knot each side) and is exact with any window.
+constexpr std::size_t k_window_knots = 32;
+
+PiecewiseCubic make_interpolant(std::span<const double> x, std::span<const double> y, Interpolant how) {
+  if (how == Interpolant::pchip) return make_pchip(x, y);
+  return make_cubic_spline(x, y, how == Interpolant::cubic_natural ? SplineEnd::natural : SplineEnd::not_a_knot);
+}
+
+// Fills series[lo, hi] (all NaN) from the knots known[first, last) of the window around them.
+void fill_run(std::span<double> series, const std::vector<std::size_t>& known, std::size_t first, std::size_t last,
+              std::size_t lo, std::size_t hi, Interpolant how, std::vector<double>& x, std::vector<double>& y,
+              std::vector<double>& query, std::vector<double>& values) {
+  x.clear(), y.clear(), query.clear();
+  for (std::size_t j = first; j < last; ++j) {
+    x.push_back(double(known[j]));
+    y.push_back(series[known[j]]);
   }
-  if (x.empty() || x.size() == series.size()) return 0;
-  const std::size_t first = std::size_t(x.front()), last = std::size_t(x.back());
-  const std::size_t lo = extrapolate ? 0 : first, hi = extrapolate ? series.size() - 1 : last;
-  for (std::size_t i = lo; i <= hi; ++i)
-    if (std::isnan(series[i])) query.push_back(double(i));
-  if (query.empty()) return 0;
-  const PiecewiseCubic f = how == Interpolant::pchip ? make_pchip(x, y)
-                           : make_cubic_spline(x, y, how == Interpolant::cubic_natural ? SplineEnd::natural
-                                                                                        : SplineEnd::not_a_knot);
-  std::vector<double> values(query.size());
-  f.evaluate_sorted(query, values);
-  for (std::size_t j = 0; j < query.size(); ++j) series[std::size_t(query[j])] = values[j];
-  return query.size();
+  for (std::size_t i = lo; i <= hi; ++i) query.push_back(double(i));
+  values.resize(query.size());
+  make_interpolant(x, y, how).evaluate_sorted(query, values);
+  for (std::size_t j = 0; j < query.size(); ++j) series[lo + j] = values[j];
+}
+
+}  // namespace
+
+std::size_t fill_gaps(std::span<double> series, bool extrapolate, Interpolant how) {
+  std::vector<std::size_t> known;
+  for (std::size_t i = 0; i < series.size(); ++i)
+    if (!std::isnan(series[i])) known.push_back(i);
+  if (known.empty() || known.size() == series.size()) return 0;
+  std::vector<double> x, y, query, values;
+  std::size_t filled = 0;
+  const std::size_t n_known = known.size(), w = k_window_knots;
+  auto window_fill = [&](std::size_t j_left, std::size_t lo, std::size_t hi) {  // knots known[.. j_left] left of lo
+    const std::size_t first = j_left + 1 > w ? j_left + 1 - w : 0;
+    const std::size_t last = std::min(n_known, j_left + 1 + w);
+    fill_run(series, known, first, last, lo, hi, how, x, y, query, values);
+    filled += hi - lo + 1;
+  };
+  if (extrapolate && known.front() > 0) {
+    const std::size_t last = std::min(n_known, 2 * w);
+    fill_run(series, known, 0, last, 0, known.front() - 1, how, x, y, query, values);
+    filled += known.front();
+  }
+  for (std::size_t j = 0; j + 1 < n_known; ++j)
+    if (known[j + 1] > known[j] + 1) window_fill(j, known[j] + 1, known[j + 1] - 1);
+  if (extrapolate && known.back() + 1 < series.size()) {
+    const std::size_t first = n_known > 2 * w ? n_known - 2 * w : 0;
+    fill_run(series, known, first, n_known, known.back() + 1, series.size() - 1, how, x, y, query, values);
+    filled += series.size() - 1 - known.back();
+  }
+  return filled;
 }
 
 }  // namespace papilio

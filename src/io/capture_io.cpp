@@ -2,6 +2,7 @@
 
 #include <array>
 #include <cmath>
+#include <fstream>
 #include <map>
 
 #include <fmt/format.h>
@@ -159,14 +160,35 @@ fs::path fill_sidecar_path(const fs::path& path) {
   return out;
 }
 
+namespace {
+
+// The first bytes of a file, for choosing its reader without reading it all.
+Expected<std::string> read_head(const fs::path& path, std::size_t n_bytes) {
+  std::error_code ec;
+  if (fs::is_directory(path, ec)) return io_error(path.string() + ": is a directory, expected a file");
+  std::ifstream in(path, std::ios::binary);
+  if (!in)
+    return io_error(path.string() + ": cannot open (" + (fs::exists(path, ec) ? "permission denied" : "no such file") + ")");
+  std::string head(n_bytes, '\0');
+  in.read(head.data(), std::streamsize(n_bytes));
+  head.resize(std::size_t(in.gcount()));
+  return head;
+}
+
+}  // namespace
+
 Expected<Capture> read_capture(const fs::path& path, const ReadOptions& options) {
   PAPILIO_CHECK(options.validate());
   const std::string source = path.string();
-  PAPILIO_TRY(const std::string bytes, read_file(path));
-  if (bytes.empty()) return bad_data(source + ": empty file");
-  const std::string_view head = std::string_view(bytes).substr(0, 4096);
+  PAPILIO_TRY(const std::string head, read_head(path, 4096));
+  if (head.empty()) return bad_data(source + ": empty file");
   PAPILIO_TRY(const FormatEntry* format, choose_reader(source, extension_of(path), head, options.format));
-  PAPILIO_TRY(Capture capture, format->parse(bytes, source, options.rate_hz));
+  auto parsed = [&]() -> Expected<Capture> {
+    if (format->read_path) return format->read_path(path, source, options.rate_hz);
+    PAPILIO_TRY(const std::string bytes, read_file(path));
+    return format->parse(bytes, source, options.rate_hz);
+  }();
+  PAPILIO_TRY(Capture capture, std::move(parsed));
   PAPILIO_CHECK(check_unique_names(capture, source));
   PAPILIO_CHECK(check_plausible_positions(capture, source));
   capture.metadata["format"] = std::string(format->name);
@@ -178,6 +200,24 @@ Expected<Capture> read_capture(const fs::path& path, const ReadOptions& options)
   return capture;
 }
 
+namespace {
+
+// Writes through the format's streaming writer, or its whole bytes; nothing is left on failure.
+Status write_streamed(const fs::path& path, const Capture& capture, const FormatEntry& format) {
+  if (!format.write) {
+    auto content = format.format(capture);
+    if (!content) return bad_data(path.string() + ": " + content.error().message);
+    return write_file_atomic(path, *content);
+  }
+  PAPILIO_TRY(AtomicFile file, AtomicFile::create(path));
+  const Status written = format.write(capture, [&file](std::string_view bytes) { return file.write(bytes); });
+  if (!written && written.error().code == ErrorCode::bad_data) return bad_data(path.string() + ": " + written.error().message);
+  PAPILIO_CHECK(written);
+  return file.commit();
+}
+
+}  // namespace
+
 Status write_capture(const fs::path& path, const Capture& capture, const WriteOptions& options) {
   PAPILIO_CHECK(options.validate());
   const bool is_stdout = path == "-";
@@ -185,12 +225,14 @@ Status write_capture(const fs::path& path, const Capture& capture, const WriteOp
                                                  : is_stdout   ? std::optional<std::string>("txt")
                                                                : std::nullopt;
   PAPILIO_TRY(const FormatEntry* format, choose_writer(path.string(), extension_of(path), format_name));
-  auto content = format->format(capture);
-  if (!content) return bad_data(path.string() + ": " + content.error().message);
-  PAPILIO_CHECK(write_file_atomic(path, *content));
+  PAPILIO_CHECK(write_streamed(path, capture, *format));
   if (format->has_inline_fill || is_stdout) return {};
   const fs::path sidecar = fill_sidecar_path(path);
-  if (!fill_record_is_trivial(capture)) return write_file_atomic(sidecar, format_fill_sidecar(capture));
+  if (!fill_record_is_trivial(capture)) {
+    PAPILIO_TRY(AtomicFile file, AtomicFile::create(sidecar));
+    PAPILIO_CHECK(write_fill_sidecar(capture, [&file](std::string_view bytes) { return file.write(bytes); }));
+    return file.commit();
+  }
   std::error_code ec;
   fs::remove(sidecar, ec);  // a stale record of an earlier write would be read back wrongly
   return {};

@@ -1,10 +1,13 @@
 #include <papilio/io/fill_sidecar.hpp>
 
+#include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <iterator>
 
 #include <fmt/format.h>
 
+#include "io/detail/block_writer.hpp"
 #include "io/detail/text_scan.hpp"
 
 namespace papilio::io {
@@ -68,24 +71,39 @@ bool fill_record_is_trivial(const Capture& capture) {
   return true;
 }
 
-std::string format_fill_sidecar(const Capture& capture) {
-  fmt::memory_buffer out;
-  auto it = std::back_inserter(out);
-  fmt::format_to(it, "# papilio fill record: per frame (0-based) and marker, how the sample was made and its "
-                     "estimated error in mm (nan = not estimated)\nframe");
-  for (const Marker& marker : capture.markers()) fmt::format_to(it, "\t{}_fill\t{}_error_mm", marker.name, marker.name);
-  out.push_back('\n');
-  for (std::size_t f = 0; f < capture.n_frames(); ++f) {
-    fmt::format_to(it, "{}", f);
-    for (std::size_t m = 0; m < capture.n_markers(); ++m) {
-      const double e = capture.error_mm(f, m);
-      fmt::format_to(it, "\t{}\t", to_string(capture.fill(f, m)));
-      if (std::isnan(e)) out.append(std::string_view("nan"));
-      else fmt::format_to(it, "{}", e);
+Status write_fill_sidecar(const Capture& capture, const ChunkSink& sink) {
+  std::string head = "# papilio fill record: per frame (0-based) and marker, how the sample was made and its "
+                     "estimated error in mm (nan = not estimated)\nframe";
+  for (const Marker& marker : capture.markers()) head += fmt::format("\t{}_fill\t{}_error_mm", marker.name, marker.name);
+  head += '\n';
+  PAPILIO_CHECK(sink(head));
+  const std::size_t n_markers = capture.n_markers();
+  auto rows = [&](std::size_t first, std::size_t last, std::string& out) {
+    out.resize((last - first) * (21 + n_markers * (2 + 16 + 16)));
+    char* p = out.data();
+    for (std::size_t f = first; f < last; ++f) {
+      p = std::to_chars(p, p + 21, f).ptr;
+      for (std::size_t m = 0; m < n_markers; ++m) {
+        const std::string_view how = to_string(capture.fill(f, m));
+        *p++ = '\t';
+        p = std::copy(how.begin(), how.end(), p);
+        *p++ = '\t';
+        p = detail::write_shortest(p, float(capture.error_mm(f, m)));
+      }
+      *p++ = '\n';
     }
-    out.push_back('\n');
-  }
-  return std::string(out.data(), out.size());
+    out.resize(std::size_t(p - out.data()));
+  };
+  return detail::write_blocks(capture.n_frames(), 1 << 15, rows, sink);
+}
+
+std::string format_fill_sidecar(const Capture& capture) {
+  std::string out;
+  (void)write_fill_sidecar(capture, [&out](std::string_view bytes) -> Status {
+    out += bytes;
+    return {};
+  });
+  return out;
 }
 
 Status apply_fill_sidecar(std::string_view text, const std::string& source, Capture& target) {

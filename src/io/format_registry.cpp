@@ -18,7 +18,7 @@ namespace {
 // One row per format. The first row with an extension is that extension's writer.
 const std::array<FormatEntry, 6> k_formats{{
     {"txt", "txt", "dataset text (9 columns: thorax, right wing, left wing)", nullptr, &parse_txt, &format_txt,
-     false},
+     false, &read_txt_file, &write_txt},
     {"tsv", "tsv", "Qualisys QTM TSV (NO_OF_FRAMES ... MARKER_NAMES)", &looks_like_qtm_tsv, &parse_qtm_tsv,
      &format_qtm_tsv, false},
     {"csv", "csv", "papilio CSV (first line 'frame,time,<m>_x,<m>_y,<m>_z,<m>_fill,<m>_error_mm,...')",

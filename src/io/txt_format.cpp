@@ -7,7 +7,9 @@
 
 #include <fmt/format.h>
 
+#include "io/detail/block_writer.hpp"
 #include "io/detail/capture_builder.hpp"
+#include "io/detail/file_lines.hpp"
 #include "io/detail/text_scan.hpp"
 
 namespace papilio::io {
@@ -61,31 +63,29 @@ Status parse_row(std::string_view line, std::size_t line_number, const std::stri
   return {};
 }
 
-void append_number(fmt::memory_buffer& out, double v) {
-  if (std::isnan(v)) {
-    out.append(std::string_view("nan"));
-    return;
-  }
-  fmt::format_to(std::back_inserter(out), "{}", v);
-}
-
-}  // namespace
-
-Expected<Capture> parse_txt(std::string_view text, const std::string& source, std::optional<double> rate_hz) {
+// Parses the data lines of any line source (a buffer's LineCursor or a file's FileLines). After
+// the first rows, the frame count is estimated from the file size so storage is allocated once.
+template <class Lines>
+Expected<Capture> parse_txt_lines(Lines& lines, std::size_t total_bytes, const std::string& source,
+                                  std::optional<double> rate_hz) {
   TxtHeader header;
   std::vector<Marker> markers;
   for (std::size_t i = 0; i < 3; ++i) markers.push_back({"", k_txt_roles[i]});
   detail::CaptureBuilder builder(markers);
-  detail::LineCursor cursor(detail::strip_bom(text));
   std::string_view line;
-  while (cursor.next(line)) {
+  std::size_t bytes_seen = 0;
+  constexpr std::size_t k_sample_rows = 1024;
+  while (lines.next(line)) {
+    bytes_seen += line.size() + 1;
     const std::string_view content = trim(line);
     if (content.empty()) continue;
     if (content.front() == '#') {
       if (builder.n_frames() == 0) read_comment(content, header);
       continue;
     }
-    PAPILIO_CHECK(parse_row(line, cursor.line_number(), source, builder.add_frame()));
+    PAPILIO_CHECK(parse_row(line, lines.line_number(), source, builder.add_frame()));
+    if (builder.n_frames() == k_sample_rows && total_bytes > bytes_seen)
+      builder.reserve_frames(k_sample_rows + (total_bytes - bytes_seen) / (bytes_seen / k_sample_rows) * 21 / 20);
   }
   if (builder.n_frames() == 0)
     return bad_data(source + ": no data rows (empty file?); expected lines of 9 numbers");
@@ -96,7 +96,7 @@ Expected<Capture> parse_txt(std::string_view text, const std::string& source, st
   return capture;
 }
 
-Expected<std::string> format_txt(const Capture& capture) {
+Expected<std::array<std::size_t, 3>> txt_markers(const Capture& capture) {
   std::array<std::size_t, 3> index{};
   for (std::size_t i = 0; i < 3; ++i) {
     const auto found = capture.find_role(k_txt_roles[i]);
@@ -109,21 +109,63 @@ Expected<std::string> format_txt(const Capture& capture) {
   if (capture.n_markers() != 3)
     return bad_data(fmt::format("txt holds exactly 3 markers (thorax, right wing, left wing); this capture has {} "
                                 "(write .csv, .tsv or .trc to keep them all)", capture.n_markers()));
-  fmt::memory_buffer out;
-  fmt::format_to(std::back_inserter(out), "# papilio txt: thorax, right wing, left wing x y z in mm; nan = missing\n");
-  fmt::format_to(std::back_inserter(out), "# rate_hz: {}\n", capture.rate_hz());
-  for (std::size_t i = 0; i < 3; ++i)
-    fmt::format_to(std::back_inserter(out), "# {}: {}\n", to_string(k_txt_roles[i]), capture.marker(index[i]).name);
-  for (std::size_t f = 0; f < capture.n_frames(); ++f) {
-    for (std::size_t i = 0; i < 3; ++i) {
-      for (int axis = 0; axis < 3; ++axis) {
-        if (i + std::size_t(axis) > 0) out.push_back('\t');
-        append_number(out, capture.series(index[i], axis)[f]);
-      }
+  return index;
+}
+
+// Frames [first, last) as tab-separated rows of 9 shortest round-trip numbers.
+void format_rows(const Capture& capture, const std::array<std::size_t, 3>& index, std::size_t first,
+                 std::size_t last, std::string& out) {
+  std::array<const double*, 9> columns{};
+  for (std::size_t c = 0; c < 9; ++c) columns[c] = capture.series(index[c / 3], int(c % 3)).data();
+  constexpr std::size_t k_row_bytes = 9 * 33;
+  std::size_t used = out.size();
+  out.resize(used + (last - first) * k_row_bytes);
+  char* p = out.data() + used;
+  for (std::size_t f = first; f < last; ++f) {
+    for (std::size_t c = 0; c < 9; ++c) {
+      p = detail::write_shortest(p, columns[c][f]);
+      *p++ = c == 8 ? '\n' : '\t';
     }
-    out.push_back('\n');
   }
-  return std::string(out.data(), out.size());
+  out.resize(std::size_t(p - out.data()));
+}
+
+}  // namespace
+
+Expected<Capture> parse_txt(std::string_view text, const std::string& source, std::optional<double> rate_hz) {
+  detail::LineCursor cursor(detail::strip_bom(text));
+  return parse_txt_lines(cursor, text.size(), source, rate_hz);
+}
+
+Expected<Capture> read_txt_file(const std::filesystem::path& path, const std::string& source,
+                                std::optional<double> rate_hz) {
+  PAPILIO_TRY(detail::FileLines lines, detail::FileLines::open(path));
+  auto capture = parse_txt_lines(lines, lines.file_bytes(), source, rate_hz);
+  PAPILIO_CHECK(lines.status());
+  return capture;
+}
+
+Status write_txt(const Capture& capture, const ChunkSink& sink) {
+  PAPILIO_TRY(const auto index, txt_markers(capture));
+  std::string head = "# papilio txt: thorax, right wing, left wing x y z in mm; nan = missing\n";
+  head += fmt::format("# rate_hz: {}\n", capture.rate_hz());
+  for (std::size_t i = 0; i < 3; ++i)
+    head += fmt::format("# {}: {}\n", to_string(k_txt_roles[i]), capture.marker(index[i]).name);
+  PAPILIO_CHECK(sink(head));
+  constexpr std::size_t k_frames_per_block = 1 << 15;
+  return detail::write_blocks(
+      capture.n_frames(), k_frames_per_block,
+      [&](std::size_t first, std::size_t last, std::string& out) { format_rows(capture, index, first, last, out); },
+      sink);
+}
+
+Expected<std::string> format_txt(const Capture& capture) {
+  std::string out;
+  PAPILIO_CHECK(write_txt(capture, [&out](std::string_view bytes) -> Status {
+    out += bytes;
+    return {};
+  }));
+  return out;
 }
 
 }  // namespace papilio::io

@@ -1,6 +1,7 @@
 #include <papilio/pipeline/process.hpp>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 
 #include <fmt/core.h>
@@ -29,18 +30,24 @@ void summarize_errors(std::vector<double> errors, MarkerSummary& s) {
   s.error_max_mm = errors.back();
 }
 
-std::vector<MarkerSummary> summarize(const Capture& before, const Capture& after) {
+// From the fill record alone: a sample not measured was missing before the fill (so process
+// needs no copy of its input).
+std::vector<MarkerSummary> summarize(const Capture& after) {
   std::vector<MarkerSummary> summary(after.n_markers());
   for (std::size_t m = 0; m < after.n_markers(); ++m) {
     MarkerSummary& s = summary[m];
     s.name = after.marker(m).name;
     std::vector<double> errors;
     for (std::size_t f = 0; f < after.n_frames(); ++f) {
-      if (!before.is_missing(f, m)) continue;
+      const FillMethod how = after.fill(f, m);
+      if (is_measured(how)) continue;
       ++s.missing_before;
-      if (after.is_missing(f, m)) ++s.still_missing;
-      else ++s.filled[std::size_t(after.fill(f, m))];
-      if (!after.is_missing(f, m) && std::isfinite(after.error_mm(f, m))) errors.push_back(after.error_mm(f, m));
+      if (how == FillMethod::missing) {
+        ++s.still_missing;
+        continue;
+      }
+      ++s.filled[std::size_t(how)];
+      if (std::isfinite(after.error_mm(f, m))) errors.push_back(after.error_mm(f, m));
     }
     summarize_errors(std::move(errors), s);
   }
@@ -68,21 +75,29 @@ bool has_dorsal_ventral(const Capture& capture) {
   return false;
 }
 
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
 }  // namespace
 
 Expected<ProcessResult> process(Capture input, const ProcessOptions& options) {
   PAPILIO_CHECK(options.validate());
+  const auto fill_start = std::chrono::steady_clock::now();
   if (has_dorsal_ventral(input)) {
     fill::MergeOptions merge;
     merge.axis_step_frames = int(options.fill.step_m);
     PAPILIO_TRY(input, fill::merge_dorsal_ventral(input, merge));
   }
   PAPILIO_CHECK(check_window_fits(input, options));
-  ProcessResult result{input, {}, {}};
+  ProcessResult result{std::move(input), {}, {}, {}};
   PAPILIO_TRY(fill::FillReport report, fill::run_fill(result.capture, options.fill));
   result.notes = std::move(report.notes);
+  result.seconds.fill_s = seconds_since(fill_start);
+  const auto smooth_start = std::chrono::steady_clock::now();
   if (options.smooth_enabled) PAPILIO_CHECK(smooth::smooth_capture(result.capture, options.smooth, result.notes));
-  result.markers = summarize(input, result.capture);
+  result.seconds.smooth_s = seconds_since(smooth_start);
+  result.markers = summarize(result.capture);
   record_parameters(result.capture, options);
   return result;
 }

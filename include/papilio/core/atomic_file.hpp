@@ -18,6 +18,29 @@ Status write_file_atomic(const std::filesystem::path& path, std::string_view con
 Status write_file_atomic(const std::filesystem::path& path,
                          const std::function<Status(std::ostream&)>& writer);
 
+// An output file written in pieces and put in place atomically: the bytes go to a temporary file
+// beside `path`, commit() renames it over `path`; destroyed uncommitted (an error on the way), the
+// temporary is removed and `path` is untouched. "-" streams to stdout (commit only flushes).
+class AtomicFile {
+ public:
+  // Fails (io) naming the path if the folder is missing or unwritable, or the path is a directory.
+  static Expected<AtomicFile> create(const std::filesystem::path& path);
+  AtomicFile(AtomicFile&& other) noexcept;
+  AtomicFile& operator=(AtomicFile&&) = delete;
+  AtomicFile(const AtomicFile&) = delete;
+  ~AtomicFile();
+
+  // Appends bytes; fails (io) on a short write (disk full).
+  Status write(std::string_view bytes);
+  Status commit();
+
+ private:
+  AtomicFile(std::filesystem::path path, std::filesystem::path tmp, int fd) : m_path(std::move(path)), m_tmp(std::move(tmp)), m_fd(fd) {}
+  std::filesystem::path m_path, m_tmp;
+  int m_fd = -1;
+  bool m_committed = false;
+};
+
 // Reads a whole file; fails (io) naming the path if it is missing, a directory or unreadable.
 Expected<std::string> read_file(const std::filesystem::path& path);
 

@@ -34,6 +34,12 @@ class Capture {
   Capture() = default;
   // All samples missing, fill record `missing`.
   Capture(std::size_t n_frames, std::vector<Marker> markers, double rate_hz);
+  // Adopts positions already laid out series-major ([(marker * 3 + axis) * n_frames + frame], mm;
+  // size 3 * markers * n_frames) without copying them. A sample with any NaN coordinate becomes
+  // wholly missing (all three NaN, fill `missing`), the others `measured`; `n_partial` (if given)
+  // counts the samples that had only some coordinates NaN.
+  Capture(std::size_t n_frames, std::vector<Marker> markers, double rate_hz, std::vector<double> xyz_mm,
+          std::size_t* n_partial = nullptr);
 
   std::size_t n_frames() const { return m_n_frames; }
   std::size_t n_markers() const { return m_markers.size(); }

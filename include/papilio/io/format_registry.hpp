@@ -1,6 +1,8 @@
 #pragma once
 // The table of capture formats: one row per format (name, extension, first-line sniffer, parser,
 // formatter). Adding a format (C3D) is adding one row in src/io/format_registry.cpp.
+#include <filesystem>
+#include <functional>
 #include <optional>
 #include <span>
 #include <string>
@@ -16,8 +18,16 @@ namespace papilio::io {
 // file's own rate. The parser leaves roles to read_capture (except txt, whose columns fix them).
 using ParseFn = Expected<Capture> (*)(std::string_view bytes, const std::string& source,
                                       std::optional<double> rate_hz);
+// Reads a file itself, streaming it instead of holding all its bytes (large text captures); same
+// contract as ParseFn. nullptr: read_capture reads the bytes and calls parse.
+using ReadPathFn = Expected<Capture> (*)(const std::filesystem::path& path, const std::string& source,
+                                         std::optional<double> rate_hz);
 // Produces a whole file's bytes; fails (bad_data) when the format cannot hold the capture.
 using FormatFn = Expected<std::string> (*)(const Capture& capture);
+// Receives the bytes of an output file in order; a failure (io) stops the writing.
+using ChunkSink = std::function<Status(std::string_view bytes)>;
+// Writes a file's bytes through `sink` in pieces (same result as FormatFn, in bounded memory).
+using WriteFn = Status (*)(const Capture& capture, const ChunkSink& sink);
 // True when the start of a file (its first bytes) looks like this format.
 using SniffFn = bool (*)(std::string_view head);
 
@@ -29,6 +39,8 @@ struct FormatEntry {
   ParseFn parse;
   FormatFn format;
   bool has_inline_fill;        // false: the fill record goes to the PATH.fill.tsv sidecar
+  ReadPathFn read_path = nullptr;  // streaming reader, where the format has one
+  WriteFn write = nullptr;         // streaming writer; nullptr: format's bytes are written whole
 };
 
 std::span<const FormatEntry> format_table();

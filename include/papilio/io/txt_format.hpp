@@ -3,12 +3,14 @@
 // separated by spaces or tabs (thorax x y z, right forewing x y z, left forewing x y z), no header,
 // NaN/nan for missing, '#' lines are comments, the last line may lack its newline.
 // papilio's own comments "# rate_hz: R" and "# thorax: NAME" (right_wing, left_wing) are read back.
+#include <filesystem>
 #include <optional>
 #include <string>
 #include <string_view>
 
 #include <papilio/core/capture.hpp>
 #include <papilio/core/expected.hpp>
+#include <papilio/io/format_registry.hpp>
 
 namespace papilio::io {
 
@@ -19,6 +21,14 @@ inline constexpr double k_txt_default_rate_hz = 500.0;
 // wrong column count, a non-numeric field, no data rows.
 Expected<Capture> parse_txt(std::string_view text, const std::string& source,
                             std::optional<double> rate_hz = std::nullopt);
+
+// parse_txt on a file read through a fixed buffer: the file's bytes are never held whole.
+// Fails as parse_txt, or (io) when the file cannot be read.
+Expected<Capture> read_txt_file(const std::filesystem::path& path, const std::string& source,
+                                std::optional<double> rate_hz = std::nullopt);
+
+// format_txt through `sink` in blocks of frames, formatted on several threads (same bytes).
+Status write_txt(const Capture& capture, const ChunkSink& sink);
 
 // Formats exactly 9 columns (shortest round-trip doubles, "nan" for missing) after '#' comment
 // lines with the rate and marker names. Fails (bad_data) unless the capture has exactly three

@@ -45,10 +45,17 @@ struct MarkerSummary {
   std::size_t filled_by(FillMethod how) const { return filled[std::size_t(how)]; }
 };
 
+// Wall-clock seconds of the processing stages (I/O excluded), for the benchmarks.
+struct StageSeconds {
+  double fill_s = 0.0;    // dorsal/ventral merge and gap fill
+  double smooth_s = 0.0;  // Savitzky-Golay
+};
+
 struct ProcessResult {
   Capture capture;
   std::vector<MarkerSummary> markers;
   std::vector<std::string> notes;  // end gaps left missing, runs too short to smooth, fallbacks
+  StageSeconds seconds;
 };
 
 // Fills and smooths `input`. A five-marker capture (dorsal/ventral roles) is first merged into one

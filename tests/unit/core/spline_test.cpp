@@ -1,6 +1,8 @@
 #include <papilio/core/spline.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <random>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -90,6 +92,47 @@ TEST(FillGaps, LeavesAnAllMissingSeriesAlone) {
   EXPECT_EQ(fill_gaps(y, true), 0u);
   EXPECT_TRUE(std::isnan(y[2]));
 }
+
+// fill_gaps interpolates each gap from a window of knots around it; on a long noisy series with
+// many gaps it must give what the one spline through every knot gives (the scipy-equivalent).
+class FillGapsWindow : public ::testing::TestWithParam<Interpolant> {};
+
+TEST_P(FillGapsWindow, MatchesTheInterpolantThroughAllKnots) {
+  std::mt19937_64 rng(7);
+  std::normal_distribution<double> noise(0.0, 5.0);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::vector<double> series(20000);
+  for (std::size_t i = 0; i < series.size(); ++i) series[i] = 100.0 * std::sin(0.13 * double(i)) + noise(rng);
+  std::vector<double> x, y;
+  for (std::size_t i = 0; i < series.size();) {
+    const bool gap = u(rng) < 0.05 && i > 3;
+    const std::size_t length = gap ? 1 + std::size_t(u(rng) * 60) : 1;
+    for (std::size_t k = i; k < std::min(series.size(), i + length); ++k) {
+      if (gap) series[k] = std::nan("");
+      else x.push_back(double(k)), y.push_back(series[k]);
+    }
+    i += length;
+  }
+  series.back() = std::nan("");  // a trailing gap, for extrapolation
+  x.pop_back(), y.pop_back();
+  const PiecewiseCubic all = GetParam() == Interpolant::pchip ? make_pchip(x, y)
+                             : make_cubic_spline(x, y, GetParam() == Interpolant::cubic_natural ? SplineEnd::natural
+                                                                                                : SplineEnd::not_a_knot);
+  std::vector<double> filled = series;
+  const std::size_t n_missing = series.size() - x.size();
+  ASSERT_EQ(fill_gaps(filled, true, GetParam()), n_missing);
+  double worst = 0.0;
+  for (std::size_t i = 0; i < series.size(); ++i)
+    if (std::isnan(series[i])) worst = std::max(worst, std::abs(filled[i] - all(double(i))));
+  EXPECT_LT(worst, 1e-9);
+}
+
+INSTANTIATE_TEST_SUITE_P(Interpolants, FillGapsWindow,
+                         ::testing::Values(Interpolant::cubic_not_a_knot, Interpolant::cubic_natural, Interpolant::pchip),
+                         [](const auto& info) {
+                           return info.param == Interpolant::pchip ? "pchip"
+                                  : info.param == Interpolant::cubic_natural ? "natural" : "not_a_knot";
+                         });
 
 }  // namespace
 }  // namespace papilio
