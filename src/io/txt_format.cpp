@@ -38,24 +38,35 @@ void read_comment(std::string_view line, TxtHeader& header) {
     if (key == to_string(k_txt_roles[i]) && !value.empty()) header.names[i] = std::string(value);
 }
 
+bool is_separator(char c) { return c == ' ' || c == '\t' || c == '\r'; }
+
 // Parses the numbers of one data line straight into `row` (9 values); the error names the line.
+// Each field is parsed in place (no split), as parse_double would: '+' allowed, inf refused.
 Status parse_row(std::string_view line, std::size_t line_number, const std::string& source, double* row) {
+  const char* p = line.data();
+  const char* const end = p + line.size();
   std::size_t column = 0;
-  std::size_t i = 0;
-  const std::size_t n = line.size();
   while (true) {
-    while (i < n && (line[i] == ' ' || line[i] == '\t' || line[i] == '\r')) ++i;
-    if (i >= n) break;
-    std::size_t end = i;
-    while (end < n && line[end] != ' ' && line[end] != '\t' && line[end] != '\r') ++end;
+    while (p < end && is_separator(*p)) ++p;
+    if (p >= end) break;
+    const char* field_end = p;
     if (column < k_txt_columns) {
-      const std::string_view field = line.substr(i, end - i);
-      if (!detail::parse_double(field, row[column]))
-        return bad_data(fmt::format("{}: line {}: column {}: not a number: {}", source, line_number,
-                                    column + 1, detail::quote(field)));
+      const char* start = p + (*p == '+' ? 1 : 0);
+      const auto [ptr, ec] = std::from_chars(start, end, row[column]);
+      field_end = ptr;
+      const bool whole = ec == std::errc() && ptr > start && (ptr == end || is_separator(*ptr));
+      if (!whole || std::isinf(row[column])) {
+        while (field_end < end && !is_separator(*field_end)) ++field_end;
+        const std::string_view field(p, std::size_t(field_end - p));
+        return bad_data(fmt::format("{}: line {}: column {}: not a number: {}", source, line_number, column + 1,
+                                    detail::quote(field)));
+      }
+      if (std::isnan(row[column])) row[column] = k_nan;  // drop the sign of -nan
+    } else {
+      while (field_end < end && !is_separator(*field_end)) ++field_end;
     }
     ++column;
-    i = end;
+    p = field_end;
   }
   if (column != k_txt_columns)
     return bad_data(fmt::format("{}: line {}: expected {} columns (thorax, right wing, left wing x y z), found {}",
