@@ -100,18 +100,37 @@ Eigen::Vector3d periodic_corrected(const ResidualSeries& s, std::size_t f, std::
   return raw;
 }
 
-// RMS of d about its mean over the known frames in [first, last] (clamped); 0 when none.
-double local_scale_mm(const ResidualSeries& s, double first, double last) {
-  const auto a = std::size_t(std::max(0.0, first));
-  const std::size_t b = std::min(s.known.size() - 1, std::size_t(std::max(0.0, last)));
-  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-  double sq = 0.0;
-  std::size_t n = 0;
-  for (std::size_t f = a; f <= b; ++f)
-    if (s.known[f]) sum += s.d[f], sq += s.d[f].squaredNorm(), ++n;
-  if (n == 0) return 0.0;
-  return std::sqrt(std::max(0.0, sq / double(n) - (sum / double(n)).squaredNorm()));
-}
+// Running sums of d over the known frames, so the RMS over any frame range costs O(1) instead of
+// the range's length (the range is the gap plus a wingbeat each side, for every wanted frame).
+class KnownSums {
+ public:
+  explicit KnownSums(const ResidualSeries& s) : m_count(s.known.size() + 1, 0), m_sum(s.known.size() + 1), m_sq(s.known.size() + 1, 0.0) {
+    m_sum[0].setZero();
+    for (std::size_t f = 0; f < s.known.size(); ++f) {
+      const bool k = s.known[f];
+      m_count[f + 1] = m_count[f] + (k ? 1 : 0);
+      m_sum[f + 1] = k ? Eigen::Vector3d(m_sum[f] + s.d[f]) : m_sum[f];
+      m_sq[f + 1] = m_sq[f] + (k ? s.d[f].squaredNorm() : 0.0);
+    }
+  }
+
+  // RMS of d about its mean over the known frames in [first, last] (clamped); 0 when none.
+  double local_scale_mm(double first, double last) const {
+    const std::size_t n_frames = m_count.size() - 1;
+    const auto a = std::size_t(std::max(0.0, first));
+    const std::size_t b = std::min(n_frames - 1, std::size_t(std::max(0.0, last)));
+    if (a > b) return 0.0;
+    const std::size_t n = m_count[b + 1] - m_count[a];
+    if (n == 0) return 0.0;
+    const Eigen::Vector3d mean = (m_sum[b + 1] - m_sum[a]) / double(n);
+    return std::sqrt(std::max(0.0, (m_sq[b + 1] - m_sq[a]) / double(n) - mean.squaredNorm()));
+  }
+
+ private:
+  std::vector<std::size_t> m_count;
+  std::vector<Eigen::Vector3d> m_sum;
+  std::vector<double> m_sq;
+};
 
 }  // namespace
 
@@ -143,6 +162,7 @@ std::vector<ResidualEstimate> estimate_residual(const ResidualSeries& series, co
                                                 double period_frames) {
   const Interpolants in = build_interpolants(series);
   const KnownNeighbours kn = known_neighbours(series.known);
+  const KnownSums sums(series);
   const bool periodic_on = std::isfinite(period_frames) && period_frames >= 4.0;
   std::vector<ResidualEstimate> out(wanted.size());
   for (std::size_t i = 0; i < wanted.size(); ++i) {
@@ -156,7 +176,7 @@ std::vector<ResidualEstimate> estimate_residual(const ResidualSeries& series, co
     if (periodic_on) e.periodic = periodic_corrected(series, f, prev, next, period_frames);
     e.has_periodic = e.periodic.allFinite();
     const double reach = std::isfinite(period_frames) ? period_frames : 50.0;
-    e.residual_scale_mm = local_scale_mm(series, (prev == k_none ? double(f) : double(prev)) - reach,
+    e.residual_scale_mm = sums.local_scale_mm((prev == k_none ? double(f) : double(prev)) - reach,
                                          (next == k_none ? double(f) : double(next)) + reach);
     // Measured (docs/algorithms.md): averaging in the periodic estimate made the gap error worse
     // on the shared flights, so it only informs the error estimate through the disagreement.
@@ -168,10 +188,13 @@ std::vector<ResidualEstimate> estimate_residual(const ResidualSeries& series, co
 double autocorrelation_period(const std::vector<double>& series, std::size_t min_lag, std::size_t max_lag) {
   if (min_lag < 2 || max_lag <= min_lag || series.size() < max_lag + 10) return k_nan;
   // Pearson correlation of the series with itself shifted by `lag`, over the pairs both finite.
+  // At most ~64k pairs per lag, evenly spread: a long capture has thousands of wingbeats, and all
+  // of them would cost lags x frames (seconds on a 1M-frame capture) for the same period.
+  const std::size_t stride = std::max<std::size_t>(1, series.size() / 65536);
   auto corr = [&](std::size_t lag) {
     double sa = 0, sb = 0, saa = 0, sbb = 0, sab = 0;
     std::size_t n = 0;
-    for (std::size_t i = 0; i + lag < series.size(); ++i) {
+    for (std::size_t i = 0; i + lag < series.size(); i += stride) {
       const double a = series[i], b = series[i + lag];
       if (!std::isfinite(a) || !std::isfinite(b)) continue;
       sa += a, sb += b, saa += a * a, sbb += b * b, sab += a * b, ++n;

@@ -51,7 +51,8 @@ double estimated_error_mm(const ResidualEstimate& estimate, double period_frames
 // Wingbeat period (frames) of a series from its autocorrelation (Pearson correlation of the series
 // with itself shifted, NaN pairs skipped) over lags [min_lag, max_lag]: the first local peak at
 // least 0.8 x the highest, refined to a fraction of a frame by a parabola through it. NaN when the
-// series is shorter than max_lag + 10 or has no positive peak.
+// series is shorter than max_lag + 10 or has no positive peak. Beyond 65536 frames each lag uses
+// 65536 evenly spread pairs (the same period, at a bounded cost).
 double autocorrelation_period(const std::vector<double>& series, std::size_t min_lag, std::size_t max_lag);
 
 }  // namespace papilio::fill
