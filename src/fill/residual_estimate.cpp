@@ -120,7 +120,7 @@ double estimated_error_mm(const ResidualEstimate& e, double period_frames) {
   // synthetic training flights (seeds 1000-1009, asymmetry none/mild/strong, protocols random30,
   // random60, phase, both-wings; docs/algorithms.md); held-out flights are checked in
   // tests/unit/fill/error_calibration_test.cpp.
-  static constexpr double beta[] = {-0.4058, 0.6510, 0.5105, 0.7313, 0.9447, 0.7717, 1.3768, -0.3705, -0.5492};
+  static constexpr double beta[] = {-0.5297, 0.6510, 0.5105, 0.7313, 0.9447, 0.7717, 1.3768, -0.3705, -0.5492};
   const double phase = e.distance_frames / (std::isfinite(period_frames) ? period_frames : 50.0);
   const double spread = e.has_periodic ? (e.interpolated - e.periodic).norm() : 0.0;
   const double mirror = e.from_mirror ? 1.0 : 0.0;

@@ -1,0 +1,63 @@
+#pragma once
+// The candidate predictors of one wing across a one-wing gap, for papilio's fill (docs/algorithms.md,
+// "The papilio fill"). Each is a function of which of the wing's samples it may use, so the same
+// code fills a real gap and predicts measured frames hidden on purpose (gap_select.hpp):
+//   mirror_residual: mirror of the other wing through the wing-vector plane (roll phi blended
+//                    cubic/PCHIP across the gap) plus the residual wing - mirror, PCHIP across;
+//   mirror_periodic: the same mirror plus the residual one and two wingbeats away, corrected by
+//                    its mismatch at the gap's edges (residual_estimate.hpp);
+//   spline:          not-a-knot cubic spline of the wing itself (NaN beyond its known frames);
+//   template_beat:   thorax + the wing-to-thorax vector one and two wingbeats away, corrected at
+//                    the edges: the neighbouring wingbeats of the same wing.
+// Positions in mm, frames 0-based; NaN where a predictor cannot say anything.
+#include <array>
+#include <cstddef>
+#include <span>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include <papilio/core/capture.hpp>
+#include <papilio/fill/options.hpp>
+#include <papilio/fill/residual_estimate.hpp>
+
+namespace papilio::fill {
+
+enum class WingPredictor : std::uint8_t { mirror_residual, mirror_periodic, spline, template_beat };
+inline constexpr std::size_t k_n_predictors = 4;
+
+// Body axis (Eq. 1, step m) and reference normal n_zero at every frame; they depend on the thorax
+// only, so they are computed once per fill.
+struct BodyPlanes {
+  std::vector<Eigen::Vector3d> axes;
+  std::vector<Eigen::Vector3d> n_zero;
+};
+BodyPlanes body_planes(const Capture& capture, std::size_t thorax, const FillOptions& options);
+
+// One wing to predict and the other to mirror. The capture's thorax must be filled already.
+struct WingContext {
+  const Capture& capture;
+  const BodyPlanes& planes;
+  std::size_t thorax = 0, wing = 0, other = 0;
+  double period_frames = k_nan;  // wingbeat (frames); NaN disables the periodic predictors
+};
+
+// Frames [first, last] the predictors look at; known[f - first]: the wing's sample at f may be used
+// (it must be measured there).
+struct FrameSpan {
+  std::size_t first = 0, last = 0;
+  std::vector<bool> known;
+};
+
+// Every predictor at the frames `at` (inside the span, none known): value[p][i] for predictor p at
+// at[i]; `mirror` holds the mirror residual's estimates at at[i] for the error model.
+struct WingPredictions {
+  std::array<std::vector<Eigen::Vector3d>, k_n_predictors> value;
+  std::vector<ResidualEstimate> mirror;
+};
+WingPredictions predict_wing(const WingContext& context, const FrameSpan& span, std::span<const std::size_t> at);
+
+// A measured sample of a marker (finite and FillMethod::measured).
+bool is_measured_sample(const Capture& capture, std::size_t frame, std::size_t marker);
+
+}  // namespace papilio::fill

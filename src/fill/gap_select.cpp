@@ -1,0 +1,101 @@
+#include <papilio/fill/gap_select.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+namespace papilio::fill {
+namespace {
+
+// Frames between a hidden window and the real gap (so the window is a gap of its own).
+constexpr std::size_t k_window_margin_frames = 3;
+// Weight of a predictor = rms^-k_weight_power (renormalised): 2 is inverse-variance weighting,
+// larger values approach picking the best. Chosen on the random30 benchmark (docs/algorithms.md:
+// 2 cost 10% on the mirrored shared flights, 8 lost most of the gain on flight 9).
+constexpr double k_weight_power = 4.0;
+// The mirror residual is the default; another predictor's RMS counts as rms (1 + rel) + abs, so it
+// must beat the default clearly, not by the cross-check's noise (on an exact mirror the periodic
+// residual ties the interpolated one at ~0 mm but copies residuals from far away into the gap).
+constexpr double k_penalty_rel = 0.2;
+constexpr double k_penalty_mm = 1.0;
+// No rms below this (mm): an exact predictor does not get an infinite weight.
+constexpr double k_rms_floor_mm = 0.01;
+// Fewer scored frames than this: no cross-check, the mirror residual alone.
+constexpr std::size_t k_min_scored_frames = 5;
+
+struct Sums {
+  std::array<double, k_n_predictors> squared_mm2{};
+  std::size_t scored = 0;
+};
+
+// Hides [w_first, w_last] (clipped to the capture) and scores every predictor on its measured frames.
+void score_window(const WingContext& c, std::size_t g_first, std::size_t g_last, long w_first, long w_last, Sums& sums) {
+  const long n = long(c.capture.n_frames());
+  w_first = std::max(w_first, 0L), w_last = std::min(w_last, n - 1);
+  if (w_first > w_last) return;
+  const long length = long(g_last - g_first + 1);
+  const long reach = 2 * std::max(length, std::isfinite(c.period_frames) ? long(c.period_frames) : 50L);
+  FrameSpan span;
+  span.first = std::size_t(std::max(0L, std::min(w_first, long(g_first)) - reach));
+  span.last = std::size_t(std::min(n - 1, std::max(w_last, long(g_last)) + reach));
+  std::vector<std::size_t> at;
+  for (std::size_t f = span.first; f <= span.last; ++f) {
+    const bool hidden = long(f) >= w_first && long(f) <= w_last;
+    const bool measured = is_measured_sample(c.capture, f, c.wing);
+    span.known.push_back(measured && !hidden);
+    if (hidden && measured && is_measured_sample(c.capture, f, c.other)) at.push_back(f);
+  }
+  if (at.empty()) return;
+  const WingPredictions p = predict_wing(c, span, at);
+  // Only frames every predictor can predict, so all are compared on the same frames.
+  for (std::size_t i = 0; i < at.size(); ++i) {
+    bool all_finite = true;
+    for (std::size_t k = 0; k < k_n_predictors; ++k) all_finite = all_finite && p.value[k][i].allFinite();
+    if (!all_finite) continue;
+    ++sums.scored;
+    for (std::size_t k = 0; k < k_n_predictors; ++k)
+      sums.squared_mm2[k] += (p.value[k][i] - c.capture.position(at[i], c.wing)).squaredNorm();
+  }
+}
+
+// rms^-power of each predictor (the default's unpenalised), renormalised; the default alone when
+// too few frames were scored.
+GapWeights weights_from(const Sums& sums) {
+  GapWeights w;
+  w.n_scored = sums.scored;
+  w.rms_mm.fill(k_nan);
+  w.weight.fill(0.0);
+  const auto fallback = std::size_t(WingPredictor::mirror_residual);
+  if (sums.scored < k_min_scored_frames) return w.weight[fallback] = 1.0, w;
+  double total = 0.0;
+  for (std::size_t k = 0; k < k_n_predictors; ++k) {
+    w.rms_mm[k] = std::sqrt(sums.squared_mm2[k] / double(sums.scored));
+    const double rms = k == fallback ? w.rms_mm[k] : w.rms_mm[k] * (1.0 + k_penalty_rel) + k_penalty_mm;
+    total += w.weight[k] = std::pow(std::max(rms, k_rms_floor_mm), -k_weight_power);
+  }
+  for (double& x : w.weight) x /= total;
+  return w;
+}
+
+}  // namespace
+
+GapWeights cross_check_weights(const WingContext& c, std::size_t first, std::size_t last) {
+  const long length = long(last - first + 1), step = length + long(k_window_margin_frames);
+  Sums sums;
+  for (const long shift : {-step, step, -2 * step, 2 * step})
+    score_window(c, first, last, long(first) + shift, long(last) + shift, sums);
+  return weights_from(sums);
+}
+
+Eigen::Vector3d weighted_prediction(const GapWeights& weights, const std::array<Eigen::Vector3d, k_n_predictors>& values) {
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  double total = 0.0;
+  for (std::size_t k = 0; k < k_n_predictors; ++k) {
+    if (!(weights.weight[k] > 0.0) || !values[k].allFinite()) continue;
+    sum += weights.weight[k] * values[k];
+    total += weights.weight[k];
+  }
+  return total > 0.0 ? Eigen::Vector3d(sum / total) : Eigen::Vector3d::Constant(k_nan);
+}
+
+}  // namespace papilio::fill

@@ -1,0 +1,145 @@
+#include <papilio/fill/wing_predictors.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+#include <papilio/core/spline.hpp>
+#include <papilio/fill/model_fill.hpp>
+#include <papilio/fill/symmetric.hpp>
+
+namespace papilio::fill {
+namespace {
+
+const Eigen::Vector3d k_nan3 = Eigen::Vector3d::Constant(k_nan);
+// phi = w cubic + (1 - w) PCHIP, w = exp(-((cubic - PCHIP) / k)^2): the cubic spline where the two
+// agree (smooth roll, as the released mirrored flights), PCHIP where the cubic overshoots (noisy,
+// non-mirrored roll). k chosen on the random30 benchmark (docs/algorithms.md).
+constexpr double k_roll_blend_rad = 0.25;
+
+std::size_t span_size(const FrameSpan& s) { return s.last - s.first + 1; }
+
+// phi (rad) at every frame of the span from the frames with thorax, other wing and known wing,
+// unwrapped by pi, blended cubic/PCHIP across, held beyond the ends; all NaN without samples.
+std::vector<double> roll_series(const WingContext& c, const FrameSpan& s) {
+  std::vector<double> x, y;
+  for (std::size_t i = 0; i < span_size(s); ++i) {
+    const std::size_t f = s.first + i;
+    if (!s.known[i] || !is_measured_sample(c.capture, f, c.thorax) || !is_measured_sample(c.capture, f, c.other))
+      continue;
+    const double phi = roll_from_wing_vector(c.planes.axes[f], c.planes.n_zero[f], c.capture.position(f, c.wing),
+                                             c.capture.position(f, c.other));
+    if (std::isnan(phi)) continue;
+    // The plane is the same for phi and phi +- pi: keep phi continuous.
+    const double v = y.empty() ? phi : phi + std::round((y.back() - phi) / M_PI) * M_PI;
+    x.push_back(double(f));
+    y.push_back(v);
+  }
+  std::vector<double> phi(span_size(s), k_nan);
+  if (x.empty()) return phi;
+  const PiecewiseCubic cubic = make_cubic_spline(x, y), monotone = make_pchip(x, y);
+  for (std::size_t i = 0; i < phi.size(); ++i) {
+    const double t = std::clamp(double(s.first + i), x.front(), x.back());
+    const double a = cubic(t), b = monotone(t);
+    const double w = std::exp(-std::pow((a - b) / k_roll_blend_rad, 2));
+    phi[i] = w * a + (1.0 - w) * b;
+  }
+  return phi;
+}
+
+// Mirror of the other wing at every frame of the span; NaN where it is not measured or the plane
+// is undefined.
+std::vector<Eigen::Vector3d> mirror_base(const WingContext& c, const FrameSpan& s) {
+  const std::vector<double> phi = roll_series(c, s);
+  std::vector<Eigen::Vector3d> base(span_size(s), k_nan3);
+  for (std::size_t i = 0; i < base.size(); ++i) {
+    const std::size_t f = s.first + i;
+    if (!is_measured_sample(c.capture, f, c.other) || c.capture.is_missing(f, c.thorax) || std::isnan(phi[i]) ||
+        !c.planes.n_zero[f].allFinite())
+      continue;
+    const Eigen::Vector3d n = actual_normal(c.planes.axes[f], c.planes.n_zero[f], phi[i]);
+    base[i] = mirror_point(c.capture.position(f, c.other), c.capture.position(f, c.thorax), n);
+  }
+  return base;
+}
+
+std::vector<Eigen::Vector3d> thorax_base(const WingContext& c, const FrameSpan& s) {
+  std::vector<Eigen::Vector3d> base(span_size(s));
+  for (std::size_t i = 0; i < base.size(); ++i) base[i] = c.capture.position(s.first + i, c.thorax);
+  return base;
+}
+
+// Residual estimates of wing - base at `at`, from the known frames where the base is finite.
+std::vector<ResidualEstimate> residual_at(const WingContext& c, const FrameSpan& s,
+                                          const std::vector<Eigen::Vector3d>& base, std::span<const std::size_t> at) {
+  ResidualSeries r{std::vector<bool>(span_size(s), false), std::vector<Eigen::Vector3d>(span_size(s), k_nan3)};
+  for (std::size_t i = 0; i < span_size(s); ++i) {
+    if (!s.known[i] || !base[i].allFinite()) continue;
+    r.known[i] = true;
+    r.d[i] = c.capture.position(s.first + i, c.wing) - base[i];
+  }
+  std::vector<std::size_t> local(at.size());
+  for (std::size_t i = 0; i < at.size(); ++i) local[i] = at[i] - s.first;
+  return estimate_residual(r, local, c.period_frames);
+}
+
+// Not-a-knot spline of the wing through its known frames; NaN outside them.
+std::vector<Eigen::Vector3d> spline_at(const WingContext& c, const FrameSpan& s, std::span<const std::size_t> at) {
+  std::vector<double> x;
+  std::array<std::vector<double>, 3> y;
+  for (std::size_t i = 0; i < span_size(s); ++i) {
+    if (!s.known[i]) continue;
+    const Eigen::Vector3d p = c.capture.position(s.first + i, c.wing);
+    x.push_back(double(s.first + i));
+    for (int a = 0; a < 3; ++a) y[a].push_back(p[a]);
+  }
+  std::vector<Eigen::Vector3d> out(at.size(), k_nan3);
+  if (x.size() < 2) return out;
+  std::array<PiecewiseCubic, 3> spline;
+  for (int a = 0; a < 3; ++a) spline[a] = make_cubic_spline(x, y[a]);
+  for (std::size_t i = 0; i < at.size(); ++i) {
+    const double t = double(at[i]);
+    if (t > x.front() && t < x.back()) out[i] = {spline[0](t), spline[1](t), spline[2](t)};
+  }
+  return out;
+}
+
+// base + residual (`periodic` or interpolated) at `at`.
+std::vector<Eigen::Vector3d> add_residual(const FrameSpan& s, const std::vector<Eigen::Vector3d>& base,
+                                          const std::vector<ResidualEstimate>& est, std::span<const std::size_t> at,
+                                          bool periodic) {
+  std::vector<Eigen::Vector3d> out(at.size(), k_nan3);
+  for (std::size_t i = 0; i < at.size(); ++i) {
+    const Eigen::Vector3d& d = periodic ? est[i].periodic : est[i].interpolated;
+    const Eigen::Vector3d& b = base[at[i] - s.first];
+    if (b.allFinite() && d.allFinite()) out[i] = b + d;
+  }
+  return out;
+}
+
+}  // namespace
+
+bool is_measured_sample(const Capture& capture, std::size_t frame, std::size_t marker) {
+  return is_measured(capture.fill(frame, marker)) && !capture.is_missing(frame, marker);
+}
+
+BodyPlanes body_planes(const Capture& capture, std::size_t thorax, const FillOptions& options) {
+  BodyPlanes p{body_axes(capture, thorax, options.step_m), {}};
+  p.n_zero.resize(p.axes.size());
+  for (std::size_t f = 0; f < p.axes.size(); ++f) p.n_zero[f] = reference_normal(p.axes[f], options.plane_height_mm);
+  return p;
+}
+
+WingPredictions predict_wing(const WingContext& context, const FrameSpan& span, std::span<const std::size_t> at) {
+  WingPredictions out;
+  const std::vector<Eigen::Vector3d> mirror = mirror_base(context, span);
+  out.mirror = residual_at(context, span, mirror, at);
+  using enum WingPredictor;
+  out.value[std::size_t(mirror_residual)] = add_residual(span, mirror, out.mirror, at, false);
+  out.value[std::size_t(mirror_periodic)] = add_residual(span, mirror, out.mirror, at, true);
+  out.value[std::size_t(spline)] = spline_at(context, span, at);
+  const std::vector<Eigen::Vector3d> thorax = thorax_base(context, span);
+  out.value[std::size_t(template_beat)] = add_residual(span, thorax, residual_at(context, span, thorax, at), at, true);
+  return out;
+}
+
+}  // namespace papilio::fill
