@@ -1,6 +1,8 @@
-// Gap benchmark of the fill methods (a stand-in for `papilio bench-fill` until it is on main):
+// Gap benchmark of the fill methods with bench-fill's protocols, plus the error model's samples:
 //   papilio_fill_eval [PROTOCOL...]        tables for the shared flights and synthetic flights
-//   papilio_fill_eval --samples OUT.tsv    per-sample estimate / true error of `papilio` (synthetic)
+//   papilio_fill_eval --samples OUT.tsv    per-sample estimate / true error of `papilio` (synthetic
+//                                          training set of the error model: flights 1000-1009)
+//   papilio_fill_eval --held-out OUT.tsv   the same for the calibration test's set (flights 500-505)
 #include <array>
 #include <cstdio>
 #include <fstream>
@@ -103,14 +105,15 @@ void run_set(const std::string& title, const std::vector<Flight>& flights, GapKi
              estimated ? double(covered) / double(estimated) : 0.0, estimated);
 }
 
-void dump_samples(const std::string& out, std::uint64_t first_seed, int count) {
+// Samples of flights first_seed.. (count), gap seeds 1..n_gap_seeds, or only gap seed `only_gap_seed`.
+void dump_samples(const std::string& out, std::uint64_t first_seed, int count, std::uint64_t only_gap_seed) {
   std::ofstream file(out);
   file << "asymmetry\tprotocol\tseed\testimate_mm\terror_mm\n";
   for (const char* asym : {"none", "mild", "strong"})
     for (const Flight& fl : synthetic_flights(asym, first_seed, count))
       for (GapKind kind : {GapKind::random30, GapKind::random60, GapKind::phase, GapKind::both_wings})
-        for (int s = 1; s <= 2; ++s)
-          for (const FilledSample& x : score_fill(fl.input, fl.truth, kind, std::uint64_t(s), "papilio").samples)
+        for (std::uint64_t s = only_gap_seed ? only_gap_seed : 1; s <= (only_gap_seed ? only_gap_seed : 2); ++s)
+          for (const FilledSample& x : score_fill(fl.input, fl.truth, kind, s, "papilio").samples)
             file << asym << '\t' << to_string(kind) << '\t' << s << '\t' << x.estimate_mm << '\t' << x.error_mm << '\n';
 }
 
@@ -118,8 +121,12 @@ void dump_samples(const std::string& out, std::uint64_t first_seed, int count) {
 
 int main(int argc, char** argv) {
   std::vector<std::string> args(argv + 1, argv + argc);
-  if (args.size() == 2 && args[0] == "--samples") {
-    dump_samples(args[1], 1000, 10);
+  if (args.size() == 2 && args[0] == "--samples") {  // the calibration's training set
+    dump_samples(args[1], 1000, 10, 0);
+    return 0;
+  }
+  if (args.size() == 2 && args[0] == "--held-out") {  // tests/unit/fill/error_calibration_test.cpp's set
+    dump_samples(args[1], 500, 6, 7);
     return 0;
   }
   std::vector<GapKind> kinds;

@@ -8,7 +8,7 @@
 namespace papilio::pipeline {
 namespace {
 
-constexpr std::string_view k_known_keys = "method, step_m, sg_window, sg_order";
+constexpr std::string_view k_known_keys = "method, step_m, max_gap_frames, sg_window, sg_order";
 
 Expected<std::size_t> read_count(const nlohmann::json& value, const std::string& source, const std::string& key) {
   if (!value.is_number_integer() || value.get<long long>() < 0)
@@ -23,6 +23,8 @@ Status apply_key(ProcessOptions& options, const std::string& key, const nlohmann
     options.fill.method = value.get<std::string>();
   } else if (key == "step_m") {
     PAPILIO_TRY(options.fill.step_m, read_count(value, source, key));
+  } else if (key == "max_gap_frames") {
+    PAPILIO_TRY(options.fill.max_gap_frames, read_count(value, source, key));
   } else if (key == "sg_window") {
     PAPILIO_TRY(options.smooth.window_frames, read_count(value, source, key));
   } else if (key == "sg_order") {

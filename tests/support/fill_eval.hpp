@@ -1,25 +1,21 @@
 #pragma once
-// A small gap benchmark for the fill tests and bench/fill_eval.cpp (until bench-fill is on main):
-// wipe out wing samples of a complete flight by a protocol close to issue 3's, refill by a named
-// method, compare with the truth over the removed samples.
+// A small gap benchmark for the fill tests and bench/fill_eval.cpp: wipe out wing samples of a
+// complete flight by one of bench-fill's protocols (tune::make_gaps, docs/benchmark.md), refill by a
+// named method, compare with the truth over the removed samples.
 #include <cstdint>
 #include <string>
 #include <vector>
 
 #include <papilio/core/capture.hpp>
+#include <papilio/tune/protocol.hpp>
 
 namespace papilio::test {
 
-enum class GapKind { random30, random60, phase, both_wings };
-const char* to_string(GapKind kind);
+using GapKind = tune::Protocol;
+using GapLayout = tune::GapMask;
+using tune::to_string;
 
-// Removed frames per wing. random30/60: left-wing gaps of 10..60 frames (never touching, none in
-// the first/last 5 frames) until >= 30% / 60% of the frames; phase: the left wing on the 30% of
-// frames with the largest summed wing height above the thorax; both_wings: both wings in
-// 10..30-frame stretches to 30%.
-struct GapLayout {
-  std::vector<bool> left, right;
-};
+// The protocol's removed frames per wing (tune::case_gaps: exactly what bench-fill removes).
 GapLayout make_gap_layout(const Capture& truth, const WingSet& wings, GapKind kind, std::uint64_t seed);
 
 // A copy of `input` with the layout's samples cleared.

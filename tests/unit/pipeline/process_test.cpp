@@ -110,6 +110,14 @@ TEST(Params, ReadsTheFourKeysOverDefaults) {
   EXPECT_EQ(partial->smooth.window_frames, 19u);
 }
 
+TEST(Params, ReadsMaxGapFrames) {
+  const auto options = parse_params(R"({"max_gap_frames": 40})", "p.json");
+  ASSERT_TRUE(options) << options.error().message;
+  EXPECT_EQ(options->fill.max_gap_frames, 40u);
+  EXPECT_FALSE(parse_params(R"({"max_gap_frames": -1})", "p.json"));
+  EXPECT_FALSE(parse_params(R"({"max_gap_frames": 2.5})", "p.json"));
+}
+
 TEST(Params, UnknownKeyIsAnErrorNamingIt) {
   const auto result = parse_params(R"({"step_m": 3, "window": 5})", "p.json");
   ASSERT_FALSE(result);
