@@ -21,8 +21,10 @@ bool measured(const Capture& c, std::size_t f, std::size_t m) { return is_measur
 
 // Fills wanted[i0..i1] (one run of consecutive frames) by the cross-check-weighted predictors.
 void fill_run(Capture& c, const WingContext& ctx, const std::vector<std::size_t>& wanted, WingPredictions& p,
-              std::size_t i0, std::size_t i1) {
-  const GapWeights w = cross_check_weights(ctx, wanted[i0], wanted[i1]);
+              std::size_t i0, std::size_t i1, const ModelFillConfig& config) {
+  GapWeights w;
+  if (config.only) w.weight[std::size_t(*config.only)] = 1.0;
+  else w = cross_check_weights(ctx, wanted[i0], wanted[i1]);
   for (std::size_t i = i0; i <= i1; ++i) {
     std::array<Eigen::Vector3d, k_n_predictors> values;
     for (std::size_t k = 0; k < k_n_predictors; ++k) values[k] = p.value[k][i];
@@ -42,7 +44,7 @@ bool has_complete_frame(const Capture& c, const WingSet& ws) {
 // One-wing frames of `wing` (missing while `other` is measured): every predictor over the whole
 // capture, weighted per gap by the cross-check.
 void fill_one_wing(Capture& c, const BodyPlanes& planes, std::size_t thorax, std::size_t wing, std::size_t other,
-                   double period) {
+                   double period, const ModelFillConfig& config) {
   const WingContext ctx{c, planes, thorax, wing, other, period};
   FrameSpan all{0, c.n_frames() - 1, std::vector<bool>(c.n_frames(), false)};
   std::vector<std::size_t> wanted;
@@ -55,7 +57,7 @@ void fill_one_wing(Capture& c, const BodyPlanes& planes, std::size_t thorax, std
   for (std::size_t i0 = 0; i0 < wanted.size();) {
     std::size_t i1 = i0;
     while (i1 + 1 < wanted.size() && wanted[i1 + 1] == wanted[i1] + 1) ++i1;
-    fill_run(c, ctx, wanted, p, i0, i1);
+    fill_run(c, ctx, wanted, p, i0, i1, config);
     i0 = i1 + 1;
   }
 }
@@ -117,6 +119,10 @@ double flap_period_frames(const Capture& c, const WingSet& ws) {
 }
 
 Expected<FillReport> model_fill(Capture& capture, const FillOptions& options) {
+  return model_fill(capture, options, ModelFillConfig{});
+}
+
+Expected<FillReport> model_fill(Capture& capture, const FillOptions& options, const ModelFillConfig& config) {
   PAPILIO_TRY(const WingSet ws, require_wing_set(capture));
   PAPILIO_CHECK(check_no_empty_wing_markers(capture));
   FillReport report;
@@ -130,8 +136,8 @@ Expected<FillReport> model_fill(Capture& capture, const FillOptions& options) {
   else
     capture.metadata["fill.period_frames"] = fmt::format("{:.2f}", period);
   // Both wings' one-wing frames are mirrored from the other's measured samples only.
-  fill_one_wing(capture, planes, ws.thorax, ws.left, ws.right, period);
-  fill_one_wing(capture, planes, ws.thorax, ws.right, ws.left, period);
+  fill_one_wing(capture, planes, ws.thorax, ws.left, ws.right, period, config);
+  fill_one_wing(capture, planes, ws.thorax, ws.right, ws.left, period, config);
   fill_rest_by_spline(capture, ws.thorax, ws.left, period, options.extrapolate);
   fill_rest_by_spline(capture, ws.thorax, ws.right, period, options.extrapolate);
   for (std::size_t m = 0; m < capture.n_markers(); ++m)

@@ -20,13 +20,21 @@ Capture apply_gap_layout(const Capture& input, const WingSet& ws, const GapLayou
 
 GapScore score_fill(const Capture& input, const Capture& truth, GapKind kind, std::uint64_t seed,
                     const std::string& method) {
+  fill::FillOptions options;
+  options.method = method;
+  return score_fill_with(input, truth, kind, seed, [&](Capture& c) {
+    auto report = fill::run_fill(c, options);
+    if (!report) throw std::runtime_error(report.error().message);
+    return true;
+  });
+}
+
+GapScore score_fill_with(const Capture& input, const Capture& truth, GapKind kind, std::uint64_t seed,
+                         const std::function<bool(Capture&)>& fill) {
   const WingSet ws = require_wing_set(truth).value();
   const GapLayout layout = make_gap_layout(truth, ws, kind, seed);
   Capture filled = apply_gap_layout(input, ws, layout);
-  fill::FillOptions options;
-  options.method = method;
-  auto report = fill::run_fill(filled, options);
-  if (!report) throw std::runtime_error(report.error().message);
+  if (!fill(filled)) throw std::runtime_error("fill failed");
   GapScore score;
   for (std::size_t f = 0; f < truth.n_frames(); ++f) {
     for (std::size_t wing : {ws.left, ws.right}) {

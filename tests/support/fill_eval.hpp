@@ -3,6 +3,7 @@
 // complete flight by one of bench-fill's protocols (tune::make_gaps, docs/benchmark.md), refill by a
 // named method, compare with the truth over the removed samples.
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -38,6 +39,9 @@ struct GapScore {
 // samples against `truth` (same frames and markers). Throws on a fill failure.
 GapScore score_fill(const Capture& input, const Capture& truth, GapKind kind, std::uint64_t seed,
                     const std::string& method);
+// The same with any fill (e.g. an ablation of model_fill); `fill` returns false on failure.
+GapScore score_fill_with(const Capture& input, const Capture& truth, GapKind kind, std::uint64_t seed,
+                         const std::function<bool(Capture&)>& fill);
 
 // Synthetic flight (seed, asymmetry "none"/"mild"/"strong") without gaps: {observed, truth}.
 std::pair<Capture, Capture> synthetic_pair(std::uint64_t seed, const std::string& asymmetry, double duration_s = 0.5);

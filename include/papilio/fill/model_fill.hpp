@@ -2,17 +2,21 @@
 // papilio's own fill (method "papilio", FillMethod::model; docs/algorithms.md, "The papilio fill").
 // It keeps the paper's geometry (mirror through a plane containing the body axis) but
 //   - takes the roll phi of that plane from the right-minus-left wing vector (the mirror normal of
-//     an exact mirror pair) instead of the wing midpoint, interpolated by PCHIP across gaps;
-//   - fills the residual wing - mirror(other wing) across each gap rather than assuming it is zero,
-//     combining an interpolation of it with a phase-aligned copy from neighbouring wingbeats,
-//     weighted by their expected errors;
-//   - fills frames with both wings missing the same way on the residual wing - thorax;
+//     an exact mirror pair) instead of the wing midpoint, blended cubic/PCHIP across gaps;
+//   - fills each one-wing gap by several predictors (wing_predictors.hpp: mirror + interpolated
+//     residual, mirror + residual from neighbouring wingbeats, spline, neighbouring-wingbeat
+//     template) averaged with weights from how well each predicted measured frames hidden beside
+//     the gap (gap_select.hpp);
+//   - fills frames with both wings missing by spline;
 //   - gives every filled sample a calibrated error estimate (Capture::error_mm).
 // Measured samples are never changed.
+#include <optional>
+
 #include <Eigen/Core>
 
 #include <papilio/core/capture.hpp>
 #include <papilio/fill/registry.hpp>
+#include <papilio/fill/wing_predictors.hpp>
 
 namespace papilio::fill {
 
@@ -29,10 +33,16 @@ double roll_from_wing_vector(const Eigen::Vector3d& axis, const Eigen::Vector3d&
 // no peak, no rate).
 double flap_period_frames(const Capture& capture, const WingSet& wings);
 
-// The `papilio` method. Order: thorax by spline; phi; one-wing frames: mirror + residual estimate
-// (FillMethod::model); frames with both wings missing (or no mirror possible): thorax + residual
-// estimate (FillMethod::model, FillMethod::extrapolated beyond the wing's known frames, only with
+// Which predictors the one-wing fill uses (ablations for tests and bench/fill_eval.cpp).
+struct ModelFillConfig {
+  std::optional<WingPredictor> only;  // this predictor alone; nullopt = all, weighted per gap by the cross-check
+};
+
+// The `papilio` method. Order: thorax by spline; one-wing frames (FillMethod::model) by the
+// cross-check-weighted predictors; what is still missing of the wings (both missing, or no
+// prediction) by spline (FillMethod::spline; beyond the wing's known frames only with
 // --extrapolate); other markers by spline. Fails (bad_data) as paper_fill.
 Expected<FillReport> model_fill(Capture& capture, const FillOptions& options);
+Expected<FillReport> model_fill(Capture& capture, const FillOptions& options, const ModelFillConfig& config);
 
 }  // namespace papilio::fill

@@ -7,8 +7,8 @@
 //                  this is the fill (`combined`);
 //   periodic:      the mean of d one and two wingbeats earlier / later (fractional period, linear
 //                  between frames), plus the mismatch at the gap's edges interpolated across it.
-//                  Averaging it in made the benchmark worse (docs/algorithms.md), so it only feeds
-//                  the error estimate through its disagreement with the interpolation.
+// `combined` is the interpolation; the periodic estimate is one of the predictors the cross-check
+// weighs (wing_predictors.hpp) and feeds the error estimate through its disagreement with it.
 #include <cstddef>
 #include <limits>
 #include <vector>

@@ -5,8 +5,10 @@
 
 #include <gtest/gtest.h>
 
+#include <papilio/fill/gap_select.hpp>
 #include <papilio/fill/registry.hpp>
 #include <papilio/fill/symmetric.hpp>
+#include <papilio/fill/wing_predictors.hpp>
 
 #include "support/fill_eval.hpp"
 #include "support/mirror_flight.hpp"
@@ -24,6 +26,22 @@ double synthetic_error_mm(const std::string& asymmetry, GapKind kind, const std:
     const auto [observed, truth] = test::synthetic_pair(flight, asymmetry);
     for (std::uint64_t seed = 1; seed <= 3; ++seed) {
       const test::GapScore s = test::score_fill(observed, truth, kind, seed, method);
+      sum += s.error_sum_mm, n += s.removed;
+    }
+  }
+  return sum / double(n);
+}
+
+// The same for model_fill with one predictor alone (`only`) or the cross-check (nullopt).
+double ablation_error_mm(const std::string& asymmetry, GapKind kind, std::optional<WingPredictor> only) {
+  double sum = 0;
+  std::size_t n = 0;
+  for (std::uint64_t flight = 11; flight <= 14; ++flight) {
+    const auto [observed, truth] = test::synthetic_pair(flight, asymmetry);
+    for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+      const test::GapScore s = test::score_fill_with(observed, truth, kind, seed, [&](Capture& c) {
+        return model_fill(c, FillOptions{}, ModelFillConfig{only}).has_value();
+      });
       sum += s.error_sum_mm, n += s.removed;
     }
   }
@@ -77,7 +95,9 @@ TEST(ModelFill, ExactOnAMirroredFlightWithAOneWingGap) {
   EXPECT_LT(test::mean_error_mm(c, truth, 2, [&] { Capture m = truth; test::cut(m, 2, 100, 40); return m; }()), 0.05);
 }
 
-// Pinned margins: papilio's error is at most this fraction of the better of paper and spline.
+// Pinned margins: papilio's error is at most this fraction of the better of paper and spline
+// (measured 0.21 / 0.38 on random30 and 0.26 / 0.44 on random60, mild / strong). Not on `phase`
+// gaps, where the spline is better on these flights (docs/algorithms.md).
 struct MarginCase {
   const char* asymmetry;
   GapKind kind;
@@ -95,10 +115,102 @@ TEST_P(ModelFillMargin, BeatsPaperAndSplineOnAsymmetricSyntheticFlights) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Protocols, ModelFillMargin,
-                         ::testing::Values(MarginCase{"mild", GapKind::random30, 0.5},
-                                           MarginCase{"strong", GapKind::random30, 0.6},
-                                           MarginCase{"mild", GapKind::random60, 0.5},
-                                           MarginCase{"strong", GapKind::random60, 0.7}));
+                         ::testing::Values(MarginCase{"mild", GapKind::random30, 0.3},
+                                           MarginCase{"strong", GapKind::random30, 0.45},
+                                           MarginCase{"mild", GapKind::random60, 0.35},
+                                           MarginCase{"strong", GapKind::random60, 0.52}));
+
+// Each predictor alone, on random30 gaps: at most max_ratio x the better of paper and spline
+// (measured: mirror residual 0.30 / 0.54, mirror periodic 0.30 / 0.45, template 0.20 / 0.40 for
+// mild / strong).
+struct PredictorCase {
+  const char* asymmetry;
+  WingPredictor predictor;
+  double max_ratio;
+};
+
+class PredictorMargin : public ::testing::TestWithParam<PredictorCase> {};
+
+TEST_P(PredictorMargin, EachPredictorAloneBeatsPaperAndSpline) {
+  const PredictorCase c = GetParam();
+  const double paper = synthetic_error_mm(c.asymmetry, GapKind::random30, "paper");
+  const double spline = synthetic_error_mm(c.asymmetry, GapKind::random30, "spline");
+  const double alone = ablation_error_mm(c.asymmetry, GapKind::random30, c.predictor);
+  EXPECT_LT(alone, c.max_ratio * std::min(paper, spline)) << "paper " << paper << " spline " << spline;
+}
+
+using enum WingPredictor;
+INSTANTIATE_TEST_SUITE_P(Predictors, PredictorMargin,
+                         ::testing::Values(PredictorCase{"mild", mirror_residual, 0.35},
+                                           PredictorCase{"strong", mirror_residual, 0.62},
+                                           PredictorCase{"mild", mirror_periodic, 0.35},
+                                           PredictorCase{"strong", mirror_periodic, 0.52},
+                                           PredictorCase{"mild", template_beat, 0.25},
+                                           PredictorCase{"strong", template_beat, 0.46}));
+
+// The cross-check's weighting against the previous default, the mirror residual alone.
+TEST(ModelFill, CrossCheckWeightingBeatsTheMirrorResidualAlone) {
+  for (const char* asymmetry : {"mild", "strong"}) {
+    const double alone = ablation_error_mm(asymmetry, GapKind::random30, mirror_residual);
+    const double weighted = ablation_error_mm(asymmetry, GapKind::random30, std::nullopt);
+    EXPECT_LT(weighted, 0.8 * alone) << asymmetry;  // measured 0.69 (mild), 0.71 (strong)
+  }
+}
+
+// A flight whose left wing is a cubic of time (the spline is exact) and whose right wing flaps
+// (its mirror says nothing about the left): the cross-check must find the spline.
+Capture spline_friendly_flight() {
+  Capture c = test::mirrored_flight();
+  for (std::size_t f = 0; f < c.n_frames(); ++f) {
+    const double t = double(f) / 100.0;
+    const Eigen::Vector3d p = c.position(0, 0) + Eigen::Vector3d(30 + 5 * t, 20 - 3 * t * t, 10 + t * t * t);
+    c.set_position(f, 2, p, FillMethod::measured);
+  }
+  return c;
+}
+
+GapWeights weights_for_cut(Capture c, std::size_t first, std::size_t count) {
+  test::cut(c, 2, first, count);
+  const BodyPlanes planes = body_planes(c, 0, FillOptions{});
+  const WingContext context{c, planes, 0, 2, 1, flap_period_frames(c, require_wing_set(c).value())};
+  return cross_check_weights(context, first, first + count - 1);
+}
+
+TEST(GapSelect, PicksTheSplineWhereTheMirrorIsWrong) {
+  const GapWeights w = weights_for_cut(spline_friendly_flight(), 130, 40);
+  EXPECT_GT(w.n_scored, 100u);
+  EXPECT_LT(w.rms_mm[std::size_t(spline)], 1e-3);
+  EXPECT_GT(w.rms_mm[std::size_t(mirror_residual)], 1.0);
+  EXPECT_GT(w.weight[std::size_t(spline)], 0.9);
+}
+
+TEST(GapSelect, KeepsTheMirrorOnAnExactMirror) {
+  const GapWeights w = weights_for_cut(test::mirrored_flight(), 130, 40);
+  EXPECT_GT(w.n_scored, 100u);
+  EXPECT_GT(w.weight[std::size_t(mirror_residual)], 0.9);
+  EXPECT_LT(w.weight[std::size_t(spline)], 0.01);
+}
+
+TEST(GapSelect, ModelFillFollowsTheCrossCheck) {
+  const Capture truth = spline_friendly_flight();
+  Capture c = truth;
+  test::cut(c, 2, 130, 40);
+  const Capture gapped = c;
+  ASSERT_TRUE(model_fill(c, FillOptions{}));
+  EXPECT_LT(test::mean_error_mm(c, truth, 2, gapped), 0.05);
+  Capture mirror_only = gapped;
+  ASSERT_TRUE(model_fill(mirror_only, FillOptions{}, ModelFillConfig{mirror_residual}));
+  EXPECT_GT(test::mean_error_mm(mirror_only, truth, 2, gapped), 1.0);
+}
+
+TEST(GapSelect, WeightedPredictionSkipsNaNAndRenormalises) {
+  GapWeights w;
+  w.weight = {0.5, 0.25, 0.25, 0.0};
+  const Eigen::Vector3d nan3 = Eigen::Vector3d::Constant(k_nan);
+  const Eigen::Vector3d p = weighted_prediction(w, {Eigen::Vector3d(2, 0, 0), nan3, Eigen::Vector3d(8, 0, 0), nan3});
+  EXPECT_NEAR(p.x(), (0.5 * 2 + 0.25 * 8) / 0.75, 1e-12);
+  EXPECT_TRUE(std::isnan(weighted_prediction(w, {nan3, nan3, nan3, Eigen::Vector3d::Zero()}).x()));
+}
 
 }  // namespace
 }  // namespace papilio::fill
