@@ -78,7 +78,8 @@ void add_process(CLI::App& app, Action& action) {
       ->type_name("N");
   sub->add_flag("--no-smooth", args->no_smooth, "skip the Savitzky-Golay smoothing");
   sub->add_flag("--extrapolate", args->extrapolate, "also fill before the first / after the last known frame");
-  sub->add_option("--params", args->params, "JSON {\"method\", \"step_m\", \"max_gap_frames\", \"sg_window\", \"sg_order\"}; flags override it")
+  sub->add_option("--params", args->params,
+                  "JSON {\"method\", \"step_m\", \"max_gap_frames\", \"sg_window\", \"sg_order\"}; flags override it")
       ->type_name("FILE");
   sub->add_option("--json", args->json_out, "also write the summary as JSON to OUT ('-' = stdout only)")
       ->type_name("OUT");

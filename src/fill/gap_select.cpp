@@ -29,7 +29,8 @@ struct Sums {
 };
 
 // Hides [w_first, w_last] (clipped to the capture) and scores every predictor on its measured frames.
-void score_window(const WingContext& c, std::size_t g_first, std::size_t g_last, long w_first, long w_last, Sums& sums) {
+void score_window(const WingContext& c, std::size_t g_first, std::size_t g_last, long w_first, long w_last,
+                  Sums& sums) {
   const long n = long(c.capture.n_frames());
   w_first = std::max(w_first, 0L), w_last = std::min(w_last, n - 1);
   if (w_first > w_last) return;
@@ -87,7 +88,8 @@ GapWeights cross_check_weights(const WingContext& c, std::size_t first, std::siz
   return weights_from(sums);
 }
 
-Eigen::Vector3d weighted_prediction(const GapWeights& weights, const std::array<Eigen::Vector3d, k_n_predictors>& values) {
+Eigen::Vector3d weighted_prediction(const GapWeights& weights,
+                                    const std::array<Eigen::Vector3d, k_n_predictors>& values) {
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
   double total = 0.0;
   for (std::size_t k = 0; k < k_n_predictors; ++k) {

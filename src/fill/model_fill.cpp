@@ -31,7 +31,8 @@ void fill_run(Capture& c, const WingContext& ctx, const std::vector<std::size_t>
     const Eigen::Vector3d position = weighted_prediction(w, values);
     if (!position.allFinite()) continue;
     p.mirror[i].from_mirror = true;
-    c.set_position(wanted[i], ctx.wing, position, FillMethod::model, estimated_error_mm(p.mirror[i], ctx.period_frames));
+    const double error_mm = estimated_error_mm(p.mirror[i], ctx.period_frames);
+    c.set_position(wanted[i], ctx.wing, position, FillMethod::model, error_mm);
   }
 }
 

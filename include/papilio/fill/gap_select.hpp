@@ -24,6 +24,7 @@ GapWeights cross_check_weights(const WingContext& context, std::size_t first, st
 
 // The weighted mean of the finite predictions values[p] (weights renormalised over them); NaN
 // when none is finite.
-Eigen::Vector3d weighted_prediction(const GapWeights& weights, const std::array<Eigen::Vector3d, k_n_predictors>& values);
+Eigen::Vector3d weighted_prediction(const GapWeights& weights,
+                                    const std::array<Eigen::Vector3d, k_n_predictors>& values);
 
 }  // namespace papilio::fill

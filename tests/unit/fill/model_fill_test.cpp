@@ -1,7 +1,9 @@
 #include <papilio/fill/model_fill.hpp>
 
 #include <cmath>
+#include <functional>
 #include <numbers>
+#include <ostream>
 
 #include <gtest/gtest.h>
 
@@ -18,34 +20,30 @@ namespace {
 
 using test::GapKind;
 
-// Mean gap error over seeds 1..3 of synthetic flights 11..14 (none of them calibration data).
-double synthetic_error_mm(const std::string& asymmetry, GapKind kind, const std::string& method) {
+// Mean gap error of `fill` over seeds 1..3 of synthetic flights 11..14 (none of them calibration data).
+double mean_error_mm(const std::string& asymmetry, GapKind kind, const std::function<bool(Capture&)>& fill) {
   double sum = 0;
   std::size_t n = 0;
   for (std::uint64_t flight = 11; flight <= 14; ++flight) {
     const auto [observed, truth] = test::synthetic_pair(flight, asymmetry);
     for (std::uint64_t seed = 1; seed <= 3; ++seed) {
-      const test::GapScore s = test::score_fill(observed, truth, kind, seed, method);
+      const test::GapScore s = test::score_fill_with(observed, truth, kind, seed, fill);
       sum += s.error_sum_mm, n += s.removed;
     }
   }
   return sum / double(n);
 }
 
+// The same for a fill method by name.
+double synthetic_error_mm(const std::string& asymmetry, GapKind kind, const std::string& method) {
+  return mean_error_mm(asymmetry, kind,
+                       [&](Capture& c) { return run_fill(c, FillOptions{.method = method}).has_value(); });
+}
+
 // The same for model_fill with one predictor alone (`only`) or the cross-check (nullopt).
 double ablation_error_mm(const std::string& asymmetry, GapKind kind, std::optional<WingPredictor> only) {
-  double sum = 0;
-  std::size_t n = 0;
-  for (std::uint64_t flight = 11; flight <= 14; ++flight) {
-    const auto [observed, truth] = test::synthetic_pair(flight, asymmetry);
-    for (std::uint64_t seed = 1; seed <= 3; ++seed) {
-      const test::GapScore s = test::score_fill_with(observed, truth, kind, seed, [&](Capture& c) {
-        return model_fill(c, FillOptions{}, ModelFillConfig{only}).has_value();
-      });
-      sum += s.error_sum_mm, n += s.removed;
-    }
-  }
-  return sum / double(n);
+  return mean_error_mm(asymmetry, kind,
+                       [&](Capture& c) { return model_fill(c, FillOptions{}, ModelFillConfig{only}).has_value(); });
 }
 
 TEST(ModelFill, RollFromWingVectorRecoversTheMirrorPlane) {
@@ -104,6 +102,8 @@ struct MarginCase {
   double max_ratio;
 };
 
+void PrintTo(const MarginCase& c, std::ostream* os) { *os << c.asymmetry << " " << test::to_string(c.kind); }
+
 class ModelFillMargin : public ::testing::TestWithParam<MarginCase> {};
 
 TEST_P(ModelFillMargin, BeatsPaperAndSplineOnAsymmetricSyntheticFlights) {
@@ -128,6 +128,8 @@ struct PredictorCase {
   WingPredictor predictor;
   double max_ratio;
 };
+
+void PrintTo(const PredictorCase& c, std::ostream* os) { *os << c.asymmetry << " predictor " << int(c.predictor); }
 
 class PredictorMargin : public ::testing::TestWithParam<PredictorCase> {};
 
