@@ -19,8 +19,8 @@ const std::array k_methods = {
     FillMethodInfo{"paper", "the paper's method: spline for the thorax and both-wing gaps, "
                             "mirror of the other wing for one-wing gaps (Section 4.1, Eq. 1-4)",
                    &paper_fill},
-    FillMethodInfo{"papilio", "papilio's fill: mirror through the wing-vector plane plus the residual across the gap "
-                              "from interpolation and neighbouring wingbeats, with error estimates (docs/algorithms.md)",
+    FillMethodInfo{"papilio", "papilio's fill: mirror + residual, neighbouring wingbeats and spline, averaged per gap "
+                              "by a cross-check on hidden measured frames, with error estimates (docs/algorithms.md)",
                    &model_fill},
     FillMethodInfo{"spline", "per-coordinate not-a-knot cubic spline of every gap (baseline)", &spline_fill},
     FillMethodInfo{"xgboost", "gradient-boosted trees learning one wing from the other in the body frame "
