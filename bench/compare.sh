@@ -7,7 +7,8 @@
 #   parse    papilio's read stage in MB/s of input text (target >= 200 MB/s)
 #   rss      papilio's peak resident memory / the capture's size in doubles (target <= 3x)
 # Usage: bash bench/compare.sh [FRAMES...]   default: the shared flights, then 1000000 frames.
-# Large captures are made with `papilio synth` (2000 Hz, 1M frames per piece) and concatenated.
+# Large captures are made with `papilio synth` at 500 Hz, the rate of the paper's captures, in pieces
+# of 250k frames (500 s; synth caps a file at 600 s) with different seeds, concatenated.
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 papilio=${PAPILIO:-$here/build/app/papilio}
@@ -51,10 +52,10 @@ for f in "$here"/../shared/data/butterfly-flights/flight*.txt; do
 done
 for n in "${frames[@]}"; do
   big="$work/synth_$n.txt"
-  chunk=1000000; made=0; : > "$big"   # 1e6 frames = 500 s at 2000 Hz (synth caps a file at 600 s)
+  chunk=250000; made=0; : > "$big"
   while (( made < n )); do
     take=$(( n - made < chunk ? n - made : chunk ))
-    "$papilio" synth -o "$work/chunk.txt" --rate 2000 --duration-s "$(( take / 2000 ))" --seed $(( made / chunk + 1 )) >/dev/null 2>&1
+    "$papilio" synth -o "$work/chunk.txt" --rate 500 --duration-s "$(( take / 500 ))" --seed $(( made / chunk + 1 )) >/dev/null 2>&1
     if (( made == 0 )); then cat "$work/chunk.txt"; else grep -v "^#" "$work/chunk.txt"; fi >> "$big"
     made=$(( made + take ))
   done

@@ -6,6 +6,7 @@
 
 #include <fmt/core.h>
 
+#include <papilio/core/parallel.hpp>
 #include <papilio/core/spline.hpp>
 #include <papilio/fill/gap_select.hpp>
 #include <papilio/fill/residual_estimate.hpp>
@@ -19,21 +20,46 @@ const Eigen::Vector3d k_nan3 = Eigen::Vector3d::Constant(k_nan);
 
 bool measured(const Capture& c, std::size_t f, std::size_t m) { return is_measured_sample(c, f, m); }
 
-// Fills wanted[i0..i1] (one run of consecutive frames) by the cross-check-weighted predictors.
-void fill_run(Capture& c, const WingContext& ctx, const std::vector<std::size_t>& wanted, WingPredictions& p,
-              std::size_t i0, std::size_t i1, const ModelFillConfig& config) {
+// Frames a run [first, last] and its predictors look at: the run plus twice the longer of its length
+// and a wingbeat each side, as the cross-check's windows (gap_select.cpp). Every predictor is local
+// at that reach: PCHIP and the periodic residual by construction, the cubic splines because a
+// knot's influence decays by ~0.27 per knot, so the result equals the whole-capture fit to
+// rounding, at a cost that follows the gaps instead of the capture's length.
+FrameSpan run_span(const Capture& c, std::size_t wing, std::size_t first, std::size_t last, double period) {
+  const std::size_t length = last - first + 1;
+  const std::size_t reach = 2 * std::max(length, std::isfinite(period) ? std::size_t(period) : std::size_t(50));
+  FrameSpan span;
+  span.first = first > reach ? first - reach : 0;
+  span.last = std::min(c.n_frames() - 1, last + reach);
+  span.known.resize(span.last - span.first + 1);
+  for (std::size_t f = span.first; f <= span.last; ++f) span.known[f - span.first] = measured(c, f, wing);
+  return span;
+}
+
+// One filled sample: position (mm) and estimated error (mm); NaN position = left missing.
+struct FilledSample {
+  Eigen::Vector3d position;
+  double error_mm = k_nan;
+};
+
+// The run frames[0..] of consecutive wanted frames, filled by the predictors weighted by the
+// cross-check. Reads measured samples only, so runs can be computed in parallel.
+std::vector<FilledSample> fill_run(const WingContext& ctx, std::span<const std::size_t> frames,
+                                   const ModelFillConfig& config) {
   GapWeights w;
   if (config.only) w.weight[std::size_t(*config.only)] = 1.0;
-  else w = cross_check_weights(ctx, wanted[i0], wanted[i1]);
-  for (std::size_t i = i0; i <= i1; ++i) {
+  else w = cross_check_weights(ctx, frames.front(), frames.back());
+  const FrameSpan span = run_span(ctx.capture, ctx.wing, frames.front(), frames.back(), ctx.period_frames);
+  WingPredictions p = predict_wing(ctx, span, frames);
+  std::vector<FilledSample> out(frames.size());
+  for (std::size_t i = 0; i < frames.size(); ++i) {
     std::array<Eigen::Vector3d, k_n_predictors> values;
     for (std::size_t k = 0; k < k_n_predictors; ++k) values[k] = p.value[k][i];
-    const Eigen::Vector3d position = weighted_prediction(w, values);
-    if (!position.allFinite()) continue;
+    out[i].position = weighted_prediction(w, values);
     p.mirror[i].from_mirror = true;
-    const double error_mm = estimated_error_mm(p.mirror[i], ctx.period_frames);
-    c.set_position(wanted[i], ctx.wing, position, FillMethod::model, error_mm);
+    out[i].error_mm = estimated_error_mm(p.mirror[i], ctx.period_frames);
   }
+  return out;
 }
 
 bool has_complete_frame(const Capture& c, const WingSet& ws) {
@@ -47,20 +73,26 @@ bool has_complete_frame(const Capture& c, const WingSet& ws) {
 void fill_one_wing(Capture& c, const BodyPlanes& planes, std::size_t thorax, std::size_t wing, std::size_t other,
                    double period, const ModelFillConfig& config) {
   const WingContext ctx{c, planes, thorax, wing, other, period};
-  FrameSpan all{0, c.n_frames() - 1, std::vector<bool>(c.n_frames(), false)};
   std::vector<std::size_t> wanted;
-  for (std::size_t f = 0; f < c.n_frames(); ++f) {
-    all.known[f] = measured(c, f, wing);
+  for (std::size_t f = 0; f < c.n_frames(); ++f)
     if (c.is_missing(f, wing) && measured(c, f, other) && !c.is_missing(f, thorax)) wanted.push_back(f);
-  }
-  if (wanted.empty()) return;
-  WingPredictions p = predict_wing(ctx, all, wanted);
+  std::vector<std::pair<std::size_t, std::size_t>> runs;  // [i0, i1] of consecutive wanted frames
   for (std::size_t i0 = 0; i0 < wanted.size();) {
     std::size_t i1 = i0;
     while (i1 + 1 < wanted.size() && wanted[i1 + 1] == wanted[i1] + 1) ++i1;
-    fill_run(c, ctx, wanted, p, i0, i1, config);
+    runs.emplace_back(i0, i1);
     i0 = i1 + 1;
   }
+  // Every run reads measured samples only: all are computed in parallel, then written.
+  std::vector<std::vector<FilledSample>> filled(runs.size());
+  parallel_for(runs.size(), 0, [&](std::size_t r) {
+    const auto [i0, i1] = runs[r];
+    filled[r] = fill_run(ctx, std::span<const std::size_t>(wanted).subspan(i0, i1 - i0 + 1), config);
+  });
+  for (std::size_t r = 0; r < runs.size(); ++r)
+    for (std::size_t i = 0; i < filled[r].size(); ++i)
+      if (filled[r][i].position.allFinite())
+        c.set_position(wanted[runs[r].first + i], wing, filled[r][i].position, FillMethod::model, filled[r][i].error_mm);
 }
 
 // What is still missing of `wing` (both wings missing, or no mirror there): the spline through

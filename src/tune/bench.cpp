@@ -7,7 +7,7 @@
 #include <fmt/core.h>
 
 #include <papilio/fill/registry.hpp>
-#include <papilio/tune/parallel.hpp>
+#include <papilio/core/parallel.hpp>
 
 namespace papilio::tune {
 namespace {

@@ -10,7 +10,7 @@
 
 #include <papilio/fill/registry.hpp>
 #include <papilio/smooth/savgol.hpp>
-#include <papilio/tune/parallel.hpp>
+#include <papilio/core/parallel.hpp>
 #include <papilio/tune/smoother_bank.hpp>
 
 namespace papilio::tune {

@@ -1,28 +1,40 @@
-#include <papilio/tune/parallel.hpp>
+#include <papilio/core/parallel.hpp>
 
 #include <algorithm>
 #include <atomic>
 #include <thread>
 #include <vector>
 
-namespace papilio::tune {
+namespace papilio {
 
 std::size_t thread_count(std::size_t requested) {
   if (requested > 0) return requested;
   return std::max<std::size_t>(1, std::thread::hardware_concurrency());
 }
 
+namespace {
+// Set on the workers of a parallel_for: a nested one runs its jobs on the calling worker instead
+// of multiplying threads (the benchmark runs fills in parallel, each fill would start its own).
+thread_local bool t_in_worker = false;
+}  // namespace
+
 void parallel_for(std::size_t n_jobs, std::size_t n_threads, const std::function<void(std::size_t)>& job) {
-  n_threads = std::min(thread_count(n_threads), n_jobs);
+  n_threads = t_in_worker ? 1 : std::min(thread_count(n_threads), n_jobs);
   std::atomic<std::size_t> next{0};
   auto worker = [&] {
+    const bool was = t_in_worker;
+    t_in_worker = true;
     for (std::size_t i = next++; i < n_jobs; i = next++) job(i);
+    t_in_worker = was;
   };
-  if (n_threads <= 1) return worker();
+  if (n_threads <= 1) {
+    for (std::size_t i = 0; i < n_jobs; ++i) job(i);
+    return;
+  }
   std::vector<std::thread> threads;
   for (std::size_t t = 1; t < n_threads; ++t) threads.emplace_back(worker);
   worker();
   for (auto& t : threads) t.join();
 }
 
-}  // namespace papilio::tune
+}  // namespace papilio
