@@ -36,6 +36,18 @@ FrameSpan run_span(const Capture& c, std::size_t wing, std::size_t first, std::s
   return span;
 }
 
+// [i0, i1] index ranges of the runs of consecutive frames in `frames` (ascending).
+std::vector<std::pair<std::size_t, std::size_t>> consecutive_runs(const std::vector<std::size_t>& frames) {
+  std::vector<std::pair<std::size_t, std::size_t>> runs;
+  for (std::size_t i0 = 0; i0 < frames.size();) {
+    std::size_t i1 = i0;
+    while (i1 + 1 < frames.size() && frames[i1 + 1] == frames[i1] + 1) ++i1;
+    runs.emplace_back(i0, i1);
+    i0 = i1 + 1;
+  }
+  return runs;
+}
+
 // One filled sample: position (mm) and estimated error (mm); NaN position = left missing.
 struct FilledSample {
   Eigen::Vector3d position;
@@ -76,13 +88,7 @@ void fill_one_wing(Capture& c, const BodyPlanes& planes, std::size_t thorax, std
   std::vector<std::size_t> wanted;
   for (std::size_t f = 0; f < c.n_frames(); ++f)
     if (c.is_missing(f, wing) && measured(c, f, other) && !c.is_missing(f, thorax)) wanted.push_back(f);
-  std::vector<std::pair<std::size_t, std::size_t>> runs;  // [i0, i1] of consecutive wanted frames
-  for (std::size_t i0 = 0; i0 < wanted.size();) {
-    std::size_t i1 = i0;
-    while (i1 + 1 < wanted.size() && wanted[i1 + 1] == wanted[i1] + 1) ++i1;
-    runs.emplace_back(i0, i1);
-    i0 = i1 + 1;
-  }
+  const std::vector<std::pair<std::size_t, std::size_t>> runs = consecutive_runs(wanted);
   // Every run reads measured samples only: all are computed in parallel, then written.
   std::vector<std::vector<FilledSample>> filled(runs.size());
   parallel_for(runs.size(), 0, [&](std::size_t r) {
@@ -99,25 +105,42 @@ void fill_one_wing(Capture& c, const BodyPlanes& planes, std::size_t thorax, std
 // its known samples (measured on the benchmark: better than thorax + residual over both-wing gaps),
 // with the error estimate of thorax + residual compared with it. Frames beyond the wing's known
 // range only with `extrapolate`.
+// The residual estimates (wing - thorax) of the run frames[0..], from the span around it.
+std::vector<ResidualEstimate> thorax_residual_run(const Capture& c, std::size_t thorax, std::size_t wing,
+                                                  std::span<const std::size_t> frames, double period) {
+  const FrameSpan span = run_span(c, wing, frames.front(), frames.back(), period);
+  const std::size_t n = span.last - span.first + 1;
+  ResidualSeries s{std::vector<bool>(n, false), std::vector<Eigen::Vector3d>(n, k_nan3)};
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t f = span.first + i;
+    if (!span.known[i] || c.is_missing(f, thorax)) continue;
+    s.known[i] = true;
+    s.d[i] = c.position(f, wing) - c.position(f, thorax);
+  }
+  std::vector<std::size_t> local(frames.size());
+  for (std::size_t i = 0; i < frames.size(); ++i) local[i] = frames[i] - span.first;
+  return estimate_residual(s, local, period);
+}
+
 void fill_rest_by_spline(Capture& c, std::size_t thorax, std::size_t wing, double period, bool extrapolate) {
-  std::vector<Eigen::Vector3d> base(c.n_frames());
   std::vector<std::size_t> wanted;
-  ResidualSeries s{std::vector<bool>(c.n_frames(), false), std::vector<Eigen::Vector3d>(c.n_frames(), k_nan3)};
-  for (std::size_t f = 0; f < c.n_frames(); ++f) {
-    base[f] = c.position(f, thorax);
-    if (c.is_missing(f, wing) && base[f].allFinite()) wanted.push_back(f);
-    if (!measured(c, f, wing) || !base[f].allFinite()) continue;
-    s.known[f] = true;
-    s.d[f] = c.position(f, wing) - base[f];
-  }
-  std::vector<ResidualEstimate> est = estimate_residual(s, wanted, period);
-  spline_fill_marker(c, wing, extrapolate);
-  for (std::size_t i = 0; i < wanted.size(); ++i) {
-    const std::size_t f = wanted[i];
-    if (c.is_missing(f, wing)) continue;
-    est[i].interpolated = c.position(f, wing) - base[f];
-    c.set_error_mm(f, wing, estimated_error_mm(est[i], period));
-  }
+  for (std::size_t f = 0; f < c.n_frames(); ++f)
+    if (c.is_missing(f, wing) && !c.is_missing(f, thorax)) wanted.push_back(f);
+  const std::vector<std::pair<std::size_t, std::size_t>> runs = consecutive_runs(wanted);
+  spline_fill_marker(c, wing, extrapolate);  // the fill record keeps the known set: measured only
+  std::vector<double> error_mm(wanted.size(), k_nan);
+  parallel_for(runs.size(), 0, [&](std::size_t r) {
+    const auto [i0, i1] = runs[r];
+    const auto frames = std::span<const std::size_t>(wanted).subspan(i0, i1 - i0 + 1);
+    std::vector<ResidualEstimate> est = thorax_residual_run(c, thorax, wing, frames, period);
+    for (std::size_t i = 0; i < frames.size(); ++i) {
+      if (c.is_missing(frames[i], wing)) continue;
+      est[i].interpolated = c.position(frames[i], wing) - c.position(frames[i], thorax);
+      error_mm[i0 + i] = estimated_error_mm(est[i], period);
+    }
+  });
+  for (std::size_t i = 0; i < wanted.size(); ++i)
+    if (!c.is_missing(wanted[i], wing)) c.set_error_mm(wanted[i], wing, error_mm[i]);
 }
 
 }  // namespace
