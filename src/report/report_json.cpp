@@ -1,5 +1,6 @@
 #include <papilio/report/html_report.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 
@@ -27,13 +28,34 @@ json positions_y_up(const Capture& c, std::size_t m) {
   return out;
 }
 
+// The estimated errors (mm) of the marker's filled samples that have one: count, median, 68th
+// percentile (the calibrated confidence: about 68% of true errors lie below each estimate) and max;
+// nulls when none has an estimate.
+json error_summary_json(const Capture& c, std::size_t m) {
+  std::vector<double> e;
+  for (std::size_t f = 0; f < c.n_frames(); ++f)
+    if (!is_measured(c.fill(f, m)) && c.fill(f, m) != FillMethod::missing && std::isfinite(c.error_mm(f, m)))
+      e.push_back(c.error_mm(f, m));
+  if (e.empty()) return {{"n", 0}, {"median_mm", nullptr}, {"p68_mm", nullptr}, {"max_mm", nullptr}};
+  std::sort(e.begin(), e.end());
+  auto at = [&e](double q) { return rounded(e[std::size_t(std::floor(q * double(e.size() - 1)))], 0.01); };
+  return {{"n", e.size()}, {"median_mm", at(0.5)}, {"p68_mm", at(0.68)}, {"max_mm", rounded(e.back(), 0.01)}};
+}
+
+json errors_json(const Capture& c, std::size_t m) {
+  json out = json::array();
+  for (std::size_t f = 0; f < c.n_frames(); ++f) out.push_back(rounded(c.error_mm(f, m), 0.01));
+  return out;
+}
+
 json marker_json(const Capture& processed, const Capture* raw, std::size_t m) {
   const Marker& marker = processed.marker(m);
   json fill = json::array(), counts = json::array();
   for (std::size_t f = 0; f < processed.n_frames(); ++f) fill.push_back(int(processed.fill(f, m)));
   for (int k = 0; k < k_fill_method_count; ++k) counts.push_back(processed.count_fill(m, FillMethod(k)));
   json out = {{"name", marker.name}, {"role", std::string(to_string(marker.role))},
-              {"processed", positions_y_up(processed, m)}, {"fill", fill}, {"fill_counts", counts}, {"raw", nullptr}};
+              {"processed", positions_y_up(processed, m)}, {"fill", fill}, {"fill_counts", counts}, {"raw", nullptr},
+              {"error_mm", errors_json(processed, m)}, {"error_summary", error_summary_json(processed, m)}};
   if (raw && raw->n_frames() == processed.n_frames())
     if (auto r = raw->find_name(marker.name)) out["raw"] = positions_y_up(*raw, *r);
   return out;

@@ -63,6 +63,9 @@ try {
   const plots = await page.evaluate(() => window.papilio.plots);
   check(plots.length >= minPlots, `${plots.length} plots (at least ${minPlots})`);
   for (const p of plots) check(p.points > 0, `plot "${p.figure}: ${p.title}" has ${p.points} finite values`);
+  const confidence = await page.evaluate(() => [...document.querySelectorAll('td.confidence')].map((td) => td.textContent));
+  check(confidence.some((t) => /^\d+\.\d\d \/ \d+\.\d\d \/ \d+\.\d\d$/.test(t)),
+    `fill summary shows the estimated error of filled samples (${confidence.join(', ')})`);
   const plotCanvases = await page.evaluate(() => document.querySelectorAll('.plot canvas').length);
   check(plotCanvases === plots.length, `${plotCanvases} plot canvases drawn`);
   await page.click('#play');

@@ -88,6 +88,7 @@ ReportFixture make_report_fixture() {
   for (std::size_t i = 100; i < 120; ++i) {
     f.raw.clear(i, 1);
     f.processed.set_fill(i, 1, FillMethod::symmetry);
+    f.processed.set_error_mm(i, 1, 0.5 + 0.1 * double(i - 100));  // 0.5 .. 2.4 mm, the fill's confidence
   }
   for (std::size_t i = 180; i < 186; ++i) {
     f.raw.clear(i, 0);

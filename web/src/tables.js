@@ -1,4 +1,5 @@
-// The flight's Table 2 row (paper Section 6) and the fill summary (samples per FillMethod).
+// The flight's Table 2 row (paper Section 6) and the fill summary (samples per FillMethod, and the
+// estimated error of the filled samples: the fill's confidence).
 import { el } from './data.js';
 import { fillColors } from './colors.js';
 
@@ -22,7 +23,12 @@ export function buildFillSummary(container, data) {
       const k = methods.indexOf(name);
       return el('th', {}, el('span', { class: 'swatch', style: `background:${fillColors[k]}` }), ' ' + name);
     }));
+  head.append(el('th', { title: 'estimated error of the filled samples: about 68% of true errors lie below each estimate' },
+    'est. error median / 68% / max mm'));
+  const mm = (v) => (v === null || v === undefined ? '-' : v.toFixed(2));
   const rows = data.markers.map((m) => el('tr', {}, el('td', {}, m.name), el('td', {}, m.role),
-    ...methods.map((_, k) => k).filter((k) => used[k]).map((k) => el('td', {}, String(m.fill_counts[k])))));
+    ...methods.map((_, k) => k).filter((k) => used[k]).map((k) => el('td', {}, String(m.fill_counts[k]))),
+    el('td', { class: 'confidence' }, m.error_summary && m.error_summary.n > 0
+      ? `${mm(m.error_summary.median_mm)} / ${mm(m.error_summary.p68_mm)} / ${mm(m.error_summary.max_mm)}` : '-')));
   container.append(el('table', { class: 'fill' }, el('thead', {}, head), el('tbody', {}, ...rows)));
 }

@@ -39,6 +39,20 @@ TEST(ReportHtml, EmbedsRawAndProcessedWithFillCodes) {
   EXPECT_EQ(data["figures"].size(), 6u);
 }
 
+TEST(ReportHtml, EmbedsTheEstimatedErrorOfFilledSamples) {
+  const auto f = test::make_report_fixture();
+  const auto data = data_of(render_html(f.processed, &f.raw, f.extras));
+  const auto& right = data["markers"][1];
+  EXPECT_NEAR(right["error_mm"][110].get<double>(), 1.5, 1e-9);
+  EXPECT_TRUE(right["error_mm"][3].is_null());  // measured: no estimate
+  const auto& summary = right["error_summary"];
+  EXPECT_EQ(summary["n"], 20);
+  EXPECT_NEAR(summary["median_mm"].get<double>(), 1.4, 1e-9);  // floor(0.5 * 19) = 9th of 0.5 .. 2.4
+  EXPECT_NEAR(summary["p68_mm"].get<double>(), 1.7, 1e-9);     // floor(0.68 * 19) = 12th
+  EXPECT_NEAR(summary["max_mm"].get<double>(), 2.4, 1e-9);
+  EXPECT_EQ(data["markers"][0]["error_summary"]["n"], 0);     // thorax: spline fill without estimate
+}
+
 TEST(ReportHtml, PositionsAreYUp) {
   const auto f = test::make_report_fixture();
   const auto data = data_of(render_html(f.processed, nullptr, f.extras));
