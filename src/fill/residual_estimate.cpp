@@ -58,10 +58,11 @@ struct Interpolants {
   double first = 0, last = 0;
 };
 
-Interpolants build_interpolants(const ResidualSeries& s) {
+// PCHIP through the known frames in [lo, hi] (frame indices of the series).
+Interpolants build_interpolants(const ResidualSeries& s, std::size_t lo, std::size_t hi) {
   std::vector<double> x;
   std::array<std::vector<double>, 3> y;
-  for (std::size_t f = 0; f < s.known.size(); ++f) {
+  for (std::size_t f = lo; f <= hi && f < s.known.size(); ++f) {
     if (!s.known[f]) continue;
     x.push_back(double(f));
     for (int a = 0; a < 3; ++a) y[a].push_back(s.d[f][a]);
@@ -74,10 +75,47 @@ Interpolants build_interpolants(const ResidualSeries& s) {
   return in;
 }
 
-Eigen::Vector3d interpolate(const Interpolants& in, double f) {
-  if (in.axis[0].empty()) return k_nan3;
-  const double t = std::clamp(f, in.first, in.last);
-  return {in.axis[0](t), in.axis[1](t), in.axis[2](t)};
+// The frames whose knots decide the PCHIP at every frame of [front, back]: from three known frames
+// before `front` to three after `back` (or the series' ends). PCHIP's piece between two knots
+// depends only on them and one neighbour each side (slopes, end slopes at the series' ends), so
+// the PCHIP through these knots equals the one through all known frames there, at a cost that
+// follows the gap instead of the series.
+std::pair<std::size_t, std::size_t> knot_window(const KnownNeighbours& kn, std::size_t front, std::size_t back) {
+  const std::size_t n = kn.prev.size();
+  std::size_t lo = front, hi = back;
+  for (int k = 0; k < 3; ++k) {
+    const std::size_t p = lo > 0 ? kn.prev[lo - 1] : k_none;
+    if (p == k_none) {
+      lo = 0;
+      break;
+    }
+    lo = p;
+  }
+  for (int k = 0; k < 3; ++k) {
+    const std::size_t q = hi + 1 < n ? kn.next[hi + 1] : k_none;
+    if (q == k_none) {
+      hi = n - 1;
+      break;
+    }
+    hi = q;
+  }
+  return {lo, hi};
+}
+
+// The interpolants at the frames `wanted` (held beyond the known range); one pass over the pieces
+// when `wanted` ascends, as every caller's does.
+std::vector<Eigen::Vector3d> interpolate(const Interpolants& in, const std::vector<std::size_t>& wanted) {
+  std::vector<Eigen::Vector3d> out(wanted.size(), k_nan3);
+  if (in.axis[0].empty()) return out;
+  std::vector<double> t(wanted.size()), v(wanted.size());
+  for (std::size_t i = 0; i < wanted.size(); ++i) t[i] = std::clamp(double(wanted[i]), in.first, in.last);
+  const bool ascending = std::is_sorted(t.begin(), t.end());
+  for (int a = 0; a < 3; ++a) {
+    if (ascending) in.axis[a].evaluate_sorted(t, v);
+    else for (std::size_t i = 0; i < t.size(); ++i) v[i] = in.axis[a](t[i]);
+    for (std::size_t i = 0; i < t.size(); ++i) out[i][a] = v[i];
+  }
+  return out;
 }
 
 // The periodic estimate corrected by the edge mismatch d(edge) - periodic(edge), linear across.
@@ -160,11 +198,17 @@ double estimated_error_mm(const ResidualEstimate& e, double period_frames) {
 
 std::vector<ResidualEstimate> estimate_residual(const ResidualSeries& series, const std::vector<std::size_t>& wanted,
                                                 double period_frames) {
-  const Interpolants in = build_interpolants(series);
   const KnownNeighbours kn = known_neighbours(series.known);
+  Interpolants in;
+  if (!wanted.empty()) {
+    const auto [lo, hi] = knot_window(kn, *std::min_element(wanted.begin(), wanted.end()),
+                                      *std::max_element(wanted.begin(), wanted.end()));
+    in = build_interpolants(series, lo, hi);
+  }
   const KnownSums sums(series);
   const bool periodic_on = std::isfinite(period_frames) && period_frames >= 4.0;
   std::vector<ResidualEstimate> out(wanted.size());
+  const std::vector<Eigen::Vector3d> interpolated = interpolate(in, wanted);
   for (std::size_t i = 0; i < wanted.size(); ++i) {
     const std::size_t f = wanted[i];
     ResidualEstimate& e = out[i];
@@ -172,7 +216,7 @@ std::vector<ResidualEstimate> estimate_residual(const ResidualSeries& series, co
     const double dp = prev == k_none ? 1e9 : double(f - prev), dn = next == k_none ? 1e9 : double(next - f);
     e.distance_frames = std::min(dp, dn);
     e.gap_frames = (prev == k_none || next == k_none) ? 1e9 : double(next - prev - 1);
-    e.interpolated = interpolate(in, double(f));
+    e.interpolated = interpolated[i];
     if (periodic_on) e.periodic = periodic_corrected(series, f, prev, next, period_frames);
     e.has_periodic = e.periodic.allFinite();
     const double reach = std::isfinite(period_frames) ? period_frames : 50.0;

@@ -37,11 +37,14 @@ std::vector<double> roll_series(const WingContext& c, const FrameSpan& s) {
   std::vector<double> phi(span_size(s), k_nan);
   if (x.empty()) return phi;
   const PiecewiseCubic cubic = make_cubic_spline(x, y), monotone = make_pchip(x, y);
+  std::vector<double> t(phi.size()), a(phi.size()), b(phi.size());
+  for (std::size_t i = 0; i < phi.size(); ++i) t[i] = std::clamp(double(s.first + i), x.front(), x.back());
+  cubic.evaluate_sorted(t, a);  // one pass over the pieces instead of a search per frame
+  monotone.evaluate_sorted(t, b);
   for (std::size_t i = 0; i < phi.size(); ++i) {
-    const double t = std::clamp(double(s.first + i), x.front(), x.back());
-    const double a = cubic(t), b = monotone(t);
-    const double w = std::exp(-std::pow((a - b) / k_roll_blend_rad, 2));
-    phi[i] = w * a + (1.0 - w) * b;
+    const double u = (a[i] - b[i]) / k_roll_blend_rad;
+    const double w = std::exp(-u * u);
+    phi[i] = w * a[i] + (1.0 - w) * b[i];
   }
   return phi;
 }
@@ -94,11 +97,20 @@ std::vector<Eigen::Vector3d> spline_at(const WingContext& c, const FrameSpan& s,
   }
   std::vector<Eigen::Vector3d> out(at.size(), k_nan3);
   if (x.size() < 2) return out;
-  std::array<PiecewiseCubic, 3> spline;
-  for (int a = 0; a < 3; ++a) spline[a] = make_cubic_spline(x, y[a]);
-  for (std::size_t i = 0; i < at.size(); ++i) {
-    const double t = double(at[i]);
-    if (t > x.front() && t < x.back()) out[i] = {spline[0](t), spline[1](t), spline[2](t)};
+  std::vector<double> t(at.size()), v(at.size());
+  for (std::size_t i = 0; i < at.size(); ++i) t[i] = double(at[i]);
+  // Only 32 knots each side of the queried frames: a knot's influence on a cubic spline decays by
+  // ~0.27 per knot, so farther ones change nothing but the cost (as core's fill_gaps).
+  constexpr std::size_t k_window_knots = 32;
+  const std::size_t below = std::size_t(std::lower_bound(x.begin(), x.end(), t.front()) - x.begin());
+  const std::size_t above = std::size_t(std::upper_bound(x.begin(), x.end(), t.back()) - x.begin());
+  const std::size_t first = below > k_window_knots ? below - k_window_knots : 0;
+  const std::size_t last = std::min(x.size(), above + k_window_knots);
+  const std::span<const double> xs(x.data() + first, last - first);
+  for (int a = 0; a < 3; ++a) {
+    make_cubic_spline(xs, std::span<const double>(y[a].data() + first, last - first)).evaluate_sorted(t, v);
+    for (std::size_t i = 0; i < at.size(); ++i)
+      if (t[i] > x.front() && t[i] < x.back()) out[i][a] = v[i];
   }
   return out;
 }
