@@ -85,7 +85,7 @@ Expected<Capture> parse_txt_lines(Lines& lines, std::size_t total_bytes, const s
   detail::CaptureBuilder builder(markers);
   std::string_view line;
   std::size_t bytes_seen = 0;
-  constexpr std::size_t k_sample_rows = 1024;
+  constexpr std::size_t k_sample_rows = 16384;  // rows read before estimating the rest from the file size
   while (lines.next(line)) {
     bytes_seen += line.size() + 1;
     const std::string_view content = trim(line);
@@ -95,8 +95,10 @@ Expected<Capture> parse_txt_lines(Lines& lines, std::size_t total_bytes, const s
       continue;
     }
     PAPILIO_CHECK(parse_row(line, lines.line_number(), source, builder.add_frame()));
-    if (builder.n_frames() == k_sample_rows && total_bytes > bytes_seen)
-      builder.reserve_frames(k_sample_rows + (total_bytes - bytes_seen) / (bytes_seen / k_sample_rows) * 21 / 20);
+    if (builder.n_frames() == k_sample_rows && total_bytes > bytes_seen) {
+      const std::size_t rest = (total_bytes - bytes_seen) / (bytes_seen / k_sample_rows);
+      builder.reserve_frames(k_sample_rows + rest * 23 / 20);  // +15%: rows vary in length (nan vs numbers)
+    }
   }
   if (builder.n_frames() == 0)
     return bad_data(source + ": no data rows (empty file?); expected lines of 9 numbers");
