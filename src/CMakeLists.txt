@@ -14,5 +14,5 @@ set_target_properties(papilio_lib PROPERTIES OUTPUT_NAME papilio)
 target_include_directories(papilio_lib PUBLIC ${PROJECT_SOURCE_DIR}/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(papilio_lib
   PUBLIC Eigen3::Eigen fmt::fmt nlohmann_json::nlohmann_json Threads::Threads
-  PRIVATE papilio_warnings papilio_sanitizers papilio_xgboost)
+  PRIVATE papilio_warnings papilio_sanitizers papilio_fuzz_coverage papilio_xgboost)
 target_compile_definitions(papilio_lib PUBLIC PAPILIO_VERSION="${PROJECT_VERSION}")

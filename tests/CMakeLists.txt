@@ -21,3 +21,8 @@ gtest_discover_tests(papilio_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
 # Browser (headless Chromium) and glTF-validator tests of the report stage.
 add_subdirectory(browser)
+
+# libFuzzer harnesses (preset asan, PAPILIO_FUZZ=ON; run by scripts/fuzz).
+if(PAPILIO_FUZZ)
+  add_subdirectory(fuzz)
+endif()

@@ -55,7 +55,8 @@ Status run_inspect(const InspectArgs& args) {
   (*args.json_out == "-" ? std::cerr : std::cout) << text;
   nlohmann::json json = io::to_json(summary);
   json["mirror"] = mirror ? fill::mirror_to_json(*mirror) : nlohmann::json(nullptr);
-  return write_file_atomic(*args.json_out, json.dump(2) + "\n");
+  // Marker names and metadata come from the file and need not be UTF-8: bad bytes become U+FFFD.
+  return write_file_atomic(*args.json_out, json.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
 }
 
 }  // namespace

@@ -55,7 +55,9 @@ Status run_process(const ProcessArgs& args) {
   const bool json_to_stdout = args.json_out && *args.json_out == "-";
   (json_to_stdout ? std::cerr : std::cout) << pipeline::format_summary(result);
   if (args.json_out)
-    PAPILIO_CHECK(write_file_atomic(*args.json_out, pipeline::summary_json(result, options).dump(2) + "\n"));
+    PAPILIO_CHECK(write_file_atomic(  // marker names need not be UTF-8: bad bytes become U+FFFD
+        *args.json_out,
+        pipeline::summary_json(result, options).dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n"));
   return {};
 }
 

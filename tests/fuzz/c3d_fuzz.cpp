@@ -1,0 +1,6 @@
+// libFuzzer harness: the c3d reader on arbitrary bytes (tests/fuzz/fuzz_support.hpp).
+#include "fuzz/fuzz_support.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  return papilio::fuzz::verdict(papilio::fuzz::fuzz_reader("c3d", papilio::fuzz::as_bytes(data, size)));
+}

@@ -1,0 +1,7 @@
+// libFuzzer harness: `process` (default fill + smoothing, in memory) on whatever a reader accepts
+// (tests/fuzz/fuzz_support.hpp).
+#include "fuzz/fuzz_support.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  return papilio::fuzz::verdict(papilio::fuzz::fuzz_process(papilio::fuzz::as_bytes(data, size)));
+}
