@@ -75,7 +75,16 @@ std::size_t markers_in_rows(std::string_view text, const TrcHeader& header) {
 std::vector<Marker> choose_markers(const TrcHeader& header, std::string_view text, const std::string& source,
                                    std::vector<std::string>& warnings) {
   const auto declared = header_number(header, "NumMarkers");
-  std::size_t n = std::max(declared ? std::size_t(std::max(0.0, *declared)) : 0, header.names.size());
+  std::size_t n = header.names.size();
+  if (declared && *declared > double(n)) {
+    // A claim beyond the names is believed as far as the rows go (a 50-byte file must not make
+    // papilio allocate 1e9 markers, nor convert 1e30 or NaN to an integer; found by fuzzing).
+    const std::size_t in_rows = markers_in_rows(text, header);
+    n = *declared <= double(std::max(n, in_rows)) ? std::size_t(*declared) : std::max(n, in_rows);
+    if (double(n) < *declared)
+      warnings.push_back(fmt::format("{}: NumMarkers says {} but the names and rows hold {}; read {}", source,
+                                     *declared, n, n));
+  }
   if (n == 0) {
     n = markers_in_rows(text, header);
     if (n > 0) warnings.push_back(fmt::format("{}: no markers declared or named; read {} unnamed markers from the rows", source, n));
@@ -151,7 +160,7 @@ Expected<Capture> parse_trc(std::string_view text, const std::string& source, st
   Capture capture = builder.finish(rate, source);
   if (n_ignored > 0)
     warnings.push_back(fmt::format("{}: {} values beyond the {} markers were ignored", source, n_ignored, capture.n_markers()));
-  if (const auto declared = header_number(header, "NumFrames"); declared && std::size_t(*declared) != capture.n_frames())
+  if (const auto declared = header_number(header, "NumFrames"); declared && *declared != double(capture.n_frames()))
     warnings.push_back(fmt::format("{}: NumFrames says {} but {} frames are present; read {}", source, *declared,
                                    capture.n_frames(), capture.n_frames()));
   capture.warnings.insert(capture.warnings.end(), warnings.begin(), warnings.end());

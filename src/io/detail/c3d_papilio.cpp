@@ -42,8 +42,9 @@ std::vector<double> all_run_values(const C3dParameters& params) {
 
 // Applies one run; false when it does not fit the capture or names an unknown method.
 bool apply_run(const double* v, Capture& capture) {
+  constexpr double k_max_value = 4294967295.0;  // C3D frame counts are 32-bit; beyond it the size_t cast is UB
   for (int i = 0; i < 4; ++i)
-    if (!std::isfinite(v[i]) || v[i] < 0 || v[i] != std::floor(v[i])) return false;
+    if (!std::isfinite(v[i]) || v[i] < 0 || v[i] > k_max_value || v[i] != std::floor(v[i])) return false;
   const auto marker = std::size_t(v[0]), first = std::size_t(v[1]), count = std::size_t(v[2]);
   const auto code = std::size_t(v[3]);
   if (marker < 1 || marker > capture.n_markers() || first < 1 || code >= std::size_t(k_fill_method_count)) return false;
