@@ -66,8 +66,8 @@ inline Outcome fuzz_reader(std::string_view format_name, std::string_view bytes)
 // `papilio process` with default options on whatever a reader accepts: the reader chosen by
 // content as read_capture does for an unknown extension (txt when no sniffer matches), roles
 // assigned and guessed, then fill + smooth in memory (nothing is written). Inputs beyond the
-// bounds above count as rejected. Errors of process() itself need not name the source (read_capture's
-// caller adds it), so only the reader's are checked.
+// bounds above count as rejected. Errors of process() itself need not name the source (the CLI
+// adds it), so only the reader's messages are checked.
 inline Outcome fuzz_process(std::string_view bytes) {
   if (bytes.empty()) return Outcome::rejected;
   const std::string_view head = bytes.substr(0, 4096);
@@ -81,7 +81,8 @@ inline Outcome fuzz_process(std::string_view bytes) {
   auto result = pipeline::process(std::move(*capture), pipeline::ProcessOptions{});
   if (!result) return Outcome::rejected;
   (void)pipeline::format_summary(*result);
-  (void)pipeline::summary_json(*result, pipeline::ProcessOptions{}).dump(2, ' ', false, nlohmann::json::error_handler_t::replace);
+  const auto json = pipeline::summary_json(*result, pipeline::ProcessOptions{});
+  (void)json.dump(2, ' ', false, nlohmann::json::error_handler_t::replace);
   return Outcome::accepted;
 }
 
