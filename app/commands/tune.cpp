@@ -5,6 +5,7 @@
 #include <numeric>
 
 #include <papilio/core/atomic_file.hpp>
+#include <papilio/fill/registry.hpp>
 #include <papilio/pipeline/tune_run.hpp>
 
 #include "command.hpp"
@@ -15,7 +16,7 @@ namespace {
 
 struct TuneArgs {
   std::vector<std::string> inputs;
-  std::string search = "grid", protocol = "random30";
+  std::string search = "grid", protocol = "random30", method = "paper";
   std::size_t n_seeds = 5, threads = 0;
   std::uint64_t first_seed = 1;
   std::optional<std::string> groups, json_out, params_out;
@@ -29,6 +30,7 @@ Expected<tune::TuneOptions> tune_options(const TuneArgs& a) {
     return usage_error("--protocol '" + a.protocol + "' is not a protocol (known: " + std::string(tune::protocol_names()) + ")");
   if (a.search != "grid" && a.search != "ga") return usage_error("--search must be grid or ga (got '" + a.search + "')");
   o.grid.protocol = *protocol;
+  o.grid.method = a.method;
   o.grid.seeds.resize(a.n_seeds);
   std::iota(o.grid.seeds.begin(), o.grid.seeds.end(), a.first_seed);
   o.grid.n_threads = a.threads;
@@ -55,7 +57,7 @@ Status run_tune(const TuneArgs& args) {
   if (args.json_out)
     PAPILIO_CHECK(write_file_atomic(*args.json_out, tune::tune_to_json(run->result, options, run->context).dump(2) + "\n"));
   if (args.params_out)
-    PAPILIO_CHECK(write_file_atomic(*args.params_out, tune::params_json(run->result.all.chosen.config).dump(2) + "\n"));
+    PAPILIO_CHECK(write_file_atomic(*args.params_out, tune::params_json(run->result.all.chosen.config, options.grid.method).dump(2) + "\n"));
   return {};
 }
 
@@ -68,6 +70,8 @@ void add_tune(CLI::App& app, Action& action) {
   sub->add_option("data", args->inputs, "complete flights (a flight with gaps is cut to its longest complete stretch)")
       ->required();
   sub->add_option("--search", args->search, "grid (exhaustive optimum) or ga (the paper's genetic algorithm)")
+      ->capture_default_str();
+  sub->add_option("--method", args->method, "fill method whose step m is tuned with n, k: " + fill::fill_method_names())
       ->capture_default_str();
   sub->add_option("--protocol", args->protocol, "gap protocol: random30, random60, phase, both-wings")->capture_default_str();
   sub->add_option("--seeds", args->n_seeds, "gap layouts per flight (also the GA runs)")->capture_default_str()->check(CLI::Range(1, 1000));

@@ -32,6 +32,7 @@ struct FlightWork {
   WingSet wings;
   std::vector<GapMask> masks;               // per seed
   std::vector<std::vector<CaseFill>> fills;  // [seed][m - 1]
+  std::string method;                        // fill method (GridOptions::method)
 };
 
 // SG(truth) - truth of one wing for one operator, its per-frame norm and their sum.
@@ -170,7 +171,7 @@ void zero(Series3& acc, const std::vector<Interval>& reached) {
 }
 
 Expected<FlightWork> prepare_flight(const TruthFlight& flight, const GridOptions& options) {
-  FlightWork work{&flight, {}, {}, {}};
+  FlightWork work{&flight, {}, {}, {}, options.method};
   const Capture& c = flight.truth;
   auto wings = require_wing_set(c);
   if (!wings) return bad_data(flight.name + ": " + wings.error().message);
@@ -205,7 +206,7 @@ Series3 delta_of(const Capture& filled, const Capture& truth, std::size_t marker
 Status fill_case(FlightWork& work, std::size_t seed, std::size_t step_m) {
   const Capture& truth = work.flight->truth;
   Capture observed = apply_gaps(truth, work.wings, work.masks[seed]);
-  auto filled = fill::run_fill(observed, fill::FillOptions{.method = "paper", .step_m = step_m});
+  auto filled = fill::run_fill(observed, fill::FillOptions{.method = work.method, .step_m = step_m});
   if (!filled) return bad_data(fmt::format("{}: m = {}: {}", work.flight->name, step_m, filled.error().message));
   CaseFill& out = work.fills[seed][step_m - 1];
   out.left = delta_of(observed, truth, work.wings.left, work.masks[seed].left);
@@ -218,6 +219,8 @@ Status fill_case(FlightWork& work, std::size_t seed, std::size_t step_m) {
 Status GridOptions::validate() const {
   PAPILIO_CHECK(space.validate());
   if (seeds.empty()) return usage_error("at least one seed is needed");
+  if (!fill::find_fill_method(method))
+    return usage_error(fmt::format("--method '{}' is not a fill method (known: {})", method, fill::fill_method_names()));
   if (space.max_order > smooth::k_savgol_max_order)
     return usage_error(fmt::format("search space: order up to {} exceeds the filter's {}", space.max_order,
                                    smooth::k_savgol_max_order));
@@ -337,10 +340,11 @@ Expected<ScoreTable> evaluate_grid(const std::vector<TruthFlight>& flights, cons
   return table;
 }
 
-Expected<FlightScore> evaluate_config_directly(const Capture& truth, const GapMask& mask, const TuneConfig& config) {
+Expected<FlightScore> evaluate_config_directly(const Capture& truth, const GapMask& mask, const TuneConfig& config,
+                                               const std::string& method) {
   PAPILIO_TRY(const WingSet wings, require_wing_set(truth));
   Capture estimate = apply_gaps(truth, wings, mask);
-  PAPILIO_TRY(const auto report, fill::run_fill(estimate, fill::FillOptions{.method = "paper", .step_m = config.step_m}));
+  PAPILIO_TRY(const auto report, fill::run_fill(estimate, fill::FillOptions{.method = method, .step_m = config.step_m}));
   std::vector<std::string> notes;
   PAPILIO_CHECK(smooth::smooth_capture(estimate, smooth::SavgolOptions{config.window_frames, config.order}, notes));
   return score_flight(truth, estimate, wings, mask);

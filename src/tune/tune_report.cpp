@@ -52,7 +52,8 @@ std::string cv_lines(const TuneResult& r, const TuneContext& ctx) {
 }  // namespace
 
 std::string format_tune_text(const TuneResult& r, const TuneOptions& o, const TuneContext& ctx) {
-  std::string s = fmt::format("tune: protocol {}, seeds {}, {} flights, {} configurations, search {}, {:.2f} s\n",
+  std::string s = fmt::format("tune: method {}, protocol {}, seeds {}, {} flights, {} configurations, search {}, {:.2f} s\n",
+                              o.grid.method,
                               to_string(o.grid.protocol), fmt::join(o.grid.seeds, " "), ctx.flights.size(), r.n_configs,
                               o.search == SearchMethod::ga ? "ga" : "grid", ctx.elapsed_s);
   s += "on all flights:\n";
@@ -89,7 +90,8 @@ nlohmann::json tune_to_json(const TuneResult& r, const TuneOptions& o, const Tun
     j["group"] = ctx.groups[f];
     per_flight[ctx.flights[f]] = std::move(j);
   }
-  return {{"protocol", std::string(to_string(o.grid.protocol))},
+  return {{"method", o.grid.method},
+          {"protocol", std::string(to_string(o.grid.protocol))},
           {"seeds", o.grid.seeds},
           {"search", o.search == SearchMethod::ga ? "ga" : "grid"},
           {"space", {{"step_m", {1, o.grid.space.max_step_m}}, {"sg_window", {o.grid.space.min_window_frames, o.grid.space.max_window_frames}},
@@ -107,8 +109,8 @@ nlohmann::json tune_to_json(const TuneResult& r, const TuneOptions& o, const Tun
           {"elapsed_s", ctx.elapsed_s}};
 }
 
-nlohmann::json params_json(const TuneConfig& c) {
-  return {{"method", "paper"}, {"step_m", c.step_m}, {"sg_window", c.window_frames}, {"sg_order", c.order}};
+nlohmann::json params_json(const TuneConfig& c, const std::string& method) {
+  return {{"method", method}, {"step_m", c.step_m}, {"sg_window", c.window_frames}, {"sg_order", c.order}};
 }
 
 }  // namespace papilio::tune

@@ -29,6 +29,39 @@ TEST(CliTune, GridWritesParamsThatProcessReads) {
   EXPECT_EQ(loaded->smooth.window_frames, params["sg_window"].get<std::size_t>());
 }
 
+// --method tunes another fill the same way; the params file then selects that method.
+TEST(CliTune, MethodIsTunedAndWrittenToTheParams) {
+  TempDir dir;
+  const CliResult r = run_papilio({"tune", flight("flight08.txt"), flight("flight09.txt"), "--seeds", "1", "--method",
+                                   "papilio", "--params-out", (dir / "p.json").string(), "--json",
+                                   (dir / "t.json").string()});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("tune: method papilio"), std::string::npos) << r.out;
+  EXPECT_EQ(nlohmann::json::parse(read_text(dir / "p.json"))["method"], "papilio");
+  const auto t = nlohmann::json::parse(read_text(dir / "t.json"));
+  EXPECT_EQ(t["method"], "papilio");
+  const auto loaded = pipeline::load_params(dir / "p.json");
+  ASSERT_TRUE(loaded) << loaded.error().message;
+  EXPECT_EQ(loaded->fill.method, "papilio");
+}
+
+// On non-mirrored flights papilio's fill scores better than the paper's at its best configuration.
+TEST(CliTune, PapilioBeatsPaperAtTheirOwnOptima) {
+  auto best_q = [](const std::string& method) {
+    const CliResult r = run_papilio({"tune", flight("flight08.txt"), flight("flight09.txt"), "--seeds", "1",
+                                     "--method", method, "--json", "-"});
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    return nlohmann::json::parse(r.out)["grid_best"]["q"].get<double>();
+  };
+  EXPECT_GT(best_q("papilio"), 1.5 * best_q("paper"));
+}
+
+TEST(CliTune, UnknownMethodIsAUsageError) {
+  const CliResult r = run_papilio({"tune", flight("flight02.txt"), "--method", "magic"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("'magic' is not a fill method"), std::string::npos) << r.err;
+}
+
 TEST(CliTune, GroupsFileDrivesTheFolds) {
   TempDir dir;
   write_text(dir / "groups.txt", "flight02.txt butterfly1\nflight04.txt butterfly1\nflight05.txt butterfly2\n");

@@ -31,6 +31,9 @@ struct GridOptions {
   std::vector<std::uint64_t> seeds{1, 2, 3, 4, 5};
   SearchSpace space;
   std::size_t n_threads = 0;  // 0 = all cores
+  // The fill method whose step m is tuned with the smoothing (a fill registry name). "paper": the
+  // paper's Section 5.2 experiment; any other method is tuned the same way.
+  std::string method = "paper";
   Status validate() const;
 };
 
@@ -68,6 +71,7 @@ Expected<ScoreTable> evaluate_grid(const std::vector<TruthFlight>& flights, cons
 
 // The same score computed the slow, obvious way (gaps, run_fill `paper`, smooth_capture, score):
 // the reference the fast path is tested against.
-Expected<FlightScore> evaluate_config_directly(const Capture& truth, const GapMask& mask, const TuneConfig& config);
+Expected<FlightScore> evaluate_config_directly(const Capture& truth, const GapMask& mask, const TuneConfig& config,
+                                               const std::string& method = "paper");
 
 }  // namespace papilio::tune

@@ -21,6 +21,6 @@ struct TuneContext {
 std::string format_tune_text(const TuneResult& result, const TuneOptions& options, const TuneContext& context);
 nlohmann::json tune_to_json(const TuneResult& result, const TuneOptions& options, const TuneContext& context);
 // {"method": "paper", "step_m": m, "sg_window": n, "sg_order": k} of the chosen configuration.
-nlohmann::json params_json(const TuneConfig& config);
+nlohmann::json params_json(const TuneConfig& config, const std::string& method = "paper");
 
 }  // namespace papilio::tune
