@@ -47,10 +47,6 @@ Expected<pipeline::ProcessOptions> process_options(const ProcessArgs& args) {
   return options;
 }
 
-double seconds_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
 Status run_process(const ProcessArgs& args) {
   PAPILIO_CHECK(check_not_same_file(args.input, args.output));
   if (args.json_out && *args.json_out != "-") PAPILIO_CHECK(check_not_same_file(args.input, *args.json_out));
@@ -58,14 +54,14 @@ Status run_process(const ProcessArgs& args) {
   PAPILIO_TRY(const io::ReadOptions read_options, to_read_options(args.input_options));
   const auto read_start = std::chrono::steady_clock::now();
   PAPILIO_TRY(Capture capture, io::read_capture(args.input, read_options));
-  const double read_s = seconds_since(read_start);
+  const double read_s = pipeline::seconds_since(read_start);
   print_warnings(capture.warnings);
   PAPILIO_TRY(const pipeline::ProcessResult result, pipeline::process(std::move(capture), options));
   const auto write_start = std::chrono::steady_clock::now();
   PAPILIO_CHECK(io::write_capture(args.output, result.capture));
   if (args.timings)
     std::cerr << nlohmann::json{{"read_s", read_s}, {"fill_s", result.seconds.fill_s},
-                                {"smooth_s", result.seconds.smooth_s}, {"write_s", seconds_since(write_start)}}.dump()
+                                {"smooth_s", result.seconds.smooth_s}, {"write_s", pipeline::seconds_since(write_start)}}.dump()
               << "\n";
   const bool json_to_stdout = args.json_out && *args.json_out == "-";
   (json_to_stdout ? std::cerr : std::cout) << pipeline::format_summary(result);

@@ -125,11 +125,29 @@ Status write_file_atomic(const fs::path& path, std::string_view content) {
   });
 }
 
-Expected<std::string> read_file(const fs::path& path) {
+namespace {
+
+// Opens `path` for reading; fails (io) naming it when it is a directory, missing or unreadable.
+Expected<std::ifstream> open_for_reading(const fs::path& path) {
   std::error_code ec;
   if (fs::is_directory(path, ec)) return io_error(path.string() + ": is a directory, expected a file");
   std::ifstream in(path, std::ios::binary);
   if (!in) return io_error(path.string() + ": cannot open (" + (fs::exists(path, ec) ? "permission denied" : "no such file") + ")");
+  return in;
+}
+
+}  // namespace
+
+Expected<std::string> read_file_head(const fs::path& path, std::size_t max_bytes) {
+  PAPILIO_TRY(std::ifstream in, open_for_reading(path));
+  std::string head(max_bytes, '\0');
+  in.read(head.data(), std::streamsize(max_bytes));
+  head.resize(std::size_t(in.gcount()));
+  return head;
+}
+
+Expected<std::string> read_file(const fs::path& path) {
+  PAPILIO_TRY(std::ifstream in, open_for_reading(path));
   std::string content;
   in.seekg(0, std::ios::end);
   const auto size = in.tellg();

@@ -2,7 +2,6 @@
 
 #include <array>
 #include <cmath>
-#include <fstream>
 #include <map>
 
 #include <fmt/format.h>
@@ -160,27 +159,11 @@ fs::path fill_sidecar_path(const fs::path& path) {
   return out;
 }
 
-namespace {
-
-// The first bytes of a file, for choosing its reader without reading it all.
-Expected<std::string> read_head(const fs::path& path, std::size_t n_bytes) {
-  std::error_code ec;
-  if (fs::is_directory(path, ec)) return io_error(path.string() + ": is a directory, expected a file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in)
-    return io_error(path.string() + ": cannot open (" + (fs::exists(path, ec) ? "permission denied" : "no such file") + ")");
-  std::string head(n_bytes, '\0');
-  in.read(head.data(), std::streamsize(n_bytes));
-  head.resize(std::size_t(in.gcount()));
-  return head;
-}
-
-}  // namespace
 
 Expected<Capture> read_capture(const fs::path& path, const ReadOptions& options) {
   PAPILIO_CHECK(options.validate());
   const std::string source = path.string();
-  PAPILIO_TRY(const std::string head, read_head(path, 4096));
+  PAPILIO_TRY(const std::string head, read_file_head(path, 4096));  // enough to choose the reader
   if (head.empty()) return bad_data(source + ": empty file");
   PAPILIO_TRY(const FormatEntry* format, choose_reader(source, extension_of(path), head, options.format));
   auto parsed = [&]() -> Expected<Capture> {

@@ -44,6 +44,9 @@ class AtomicFile {
 // Reads a whole file; fails (io) naming the path if it is missing, a directory or unreadable.
 Expected<std::string> read_file(const std::filesystem::path& path);
 
+// The first `max_bytes` bytes of a file (fewer if it is shorter); fails as read_file.
+Expected<std::string> read_file_head(const std::filesystem::path& path, std::size_t max_bytes);
+
 // Fails (usage) when `output` names the same file as `input` (papilio never overwrites an input).
 Status check_not_same_file(const std::filesystem::path& input, const std::filesystem::path& output);
 

@@ -2,6 +2,7 @@
 // The paper's processing (Section 4.1-4.2) as one call: fill the gaps by the chosen method, then
 // Savitzky-Golay smoothing of every marker's finite runs. What `papilio process` runs.
 #include <array>
+#include <chrono>
 #include <cstddef>
 #include <filesystem>
 #include <string>
@@ -44,6 +45,9 @@ struct MarkerSummary {
   double error_max_mm = k_nan;
   std::size_t filled_by(FillMethod how) const { return filled[std::size_t(how)]; }
 };
+
+// Wall-clock seconds from `start` to now (stage timings).
+double seconds_since(std::chrono::steady_clock::time_point start);
 
 // Wall-clock seconds of the processing stages (I/O excluded), for the benchmarks.
 struct StageSeconds {
