@@ -7,6 +7,8 @@
 #include <Eigen/QR>
 #include <fmt/core.h>
 
+#include <papilio/core/parallel.hpp>
+
 namespace papilio::smooth {
 namespace {
 
@@ -74,25 +76,48 @@ SavgolFilter::SavgolFilter(const SavgolOptions& options) : m_window(options.wind
     for (std::size_t j = 0; j < m_window; ++j) m_edge[r * m_window + j] = hat(Eigen::Index(r), Eigen::Index(j));
 }
 
-void SavgolFilter::apply_edges(std::span<const double> in, std::span<double> out) const {
-  const std::size_t n = m_window, half = n / 2, size = in.size();
+void SavgolFilter::apply_edges(std::span<const double> head, std::span<const double> tail,
+                               std::span<double> out) const {
+  const std::size_t n = m_window, half = n / 2, size = out.size();
   for (std::size_t r = 0; r < half; ++r) {
     const double* row = m_edge.data() + r * n;
-    double head = 0.0, tail = 0.0;
+    double first = 0.0, last = 0.0;
     // By symmetry the last window's output at size-1-r uses row r on the reversed samples.
     for (std::size_t j = 0; j < n; ++j) {
-      head += row[j] * in[j];
-      tail += row[j] * in[size - 1 - j];
+      first += row[j] * head[j];
+      last += row[j] * tail[n - 1 - j];
     }
-    out[r] = head;
-    out[size - 1 - r] = tail;
+    out[r] = first;
+    out[size - 1 - r] = last;
   }
 }
 
 void SavgolFilter::apply(std::span<const double> in, std::span<double> out) const {
   assert(in.size() == out.size() && in.size() >= m_window);
   convolve_interior(in, out, m_kernel);
-  apply_edges(in, out);
+  apply_edges(in.first(m_window), in.last(m_window), out);
+}
+
+void SavgolFilter::apply_in_place(std::span<double> run, std::vector<double>& scratch) const {
+  const std::size_t n = m_window, size = run.size();
+  assert(size >= n);
+  constexpr std::size_t k_chunk = 2048;  // outputs per step: the buffer stays in L1/L2
+  scratch.resize(2 * n + k_chunk + n - 1);
+  const std::span<double> head(scratch.data(), n), tail(scratch.data() + n, n);
+  const std::span<double> window(scratch.data() + 2 * n, k_chunk + n - 1);
+  std::copy_n(run.begin(), n, head.begin());
+  std::copy_n(run.end() - std::ptrdiff_t(n), n, tail.begin());
+  // window[0, len + n - 1) holds the original inputs [s, s + len + n - 1) of the outputs
+  // [s + n/2, s + n/2 + len); those inputs from s + n - 1 on are still unwritten in `run`.
+  const std::size_t n_out = size - n + 1;
+  std::copy_n(run.begin(), n - 1, window.begin());
+  for (std::size_t s = 0; s < n_out; s += k_chunk) {
+    const std::size_t len = std::min(k_chunk, n_out - s);
+    std::copy_n(run.begin() + std::ptrdiff_t(s + n - 1), len, window.begin() + std::ptrdiff_t(n - 1));
+    convolve_interior(window.first(len + n - 1), run.subspan(s, len + n - 1), m_kernel);
+    std::copy_n(window.begin() + std::ptrdiff_t(len), n - 1, window.begin());  // the next step's first inputs
+  }
+  apply_edges(head, tail, run);
 }
 
 double SavgolFilter::value_at(std::span<const double> run, std::size_t frame) const {
@@ -112,7 +137,7 @@ double SavgolFilter::value_at(std::span<const double> run, std::size_t frame) co
 
 std::vector<ShortRun> smooth_series(std::span<double> series, const SavgolFilter& filter) {
   std::vector<ShortRun> short_runs;
-  std::vector<double> buffer;
+  std::vector<double> scratch;
   std::size_t i = 0;
   while (i < series.size()) {
     if (std::isnan(series[i])) {
@@ -125,8 +150,7 @@ std::vector<ShortRun> smooth_series(std::span<double> series, const SavgolFilter
     if (run.size() < filter.window_frames()) {
       short_runs.push_back({i, run.size()});
     } else {
-      buffer.assign(run.begin(), run.end());
-      filter.apply(buffer, run);
+      filter.apply_in_place(run, scratch);
     }
     i = end;
   }
@@ -140,13 +164,16 @@ Status smooth_capture(Capture& capture, const SavgolOptions& options, std::vecto
                                 "use a smaller --sg-window",
                                 options.window_frames, capture.n_frames()));
   const SavgolFilter filter(options);
+  // Every coordinate series on its own core; the notes come from each marker's x series, in order.
+  std::vector<std::vector<ShortRun>> short_runs(capture.n_markers());
+  parallel_for(3 * capture.n_markers(), thread_count(0), [&](std::size_t job) {
+    const std::size_t m = job / 3;
+    const int axis = int(job % 3);
+    std::vector<ShortRun> runs = smooth_series(capture.series(m, axis), filter);
+    if (axis == 0) short_runs[m] = std::move(runs);
+  });
   for (std::size_t m = 0; m < capture.n_markers(); ++m) {
-    std::vector<ShortRun> short_runs;
-    for (int axis = 0; axis < 3; ++axis) {
-      std::vector<ShortRun> runs = smooth_series(capture.series(m, axis), filter);
-      if (axis == 0) short_runs = std::move(runs);
-    }
-    for (const ShortRun& run : short_runs)
+    for (const ShortRun& run : short_runs[m])
       notes.push_back(fmt::format("marker '{}': frames {}-{} ({} frames) shorter than the {}-frame window, "
                                   "left unsmoothed",
                                   capture.marker(m).name, run.first_frame, run.first_frame + run.n_frames - 1,

@@ -38,12 +38,16 @@ class SavgolFilter {
   // Smooths `in` into `out` (same size, not overlapping). Precondition: in.size() >= window_frames()
   // and every sample finite (NaN would spread over a window).
   void apply(std::span<const double> in, std::span<double> out) const;
+  // apply() with `run` as both input and output, through a buffer of a few thousand samples
+  // (`scratch`, resized as needed) instead of a copy of the run: no run-length allocation.
+  void apply_in_place(std::span<double> run, std::vector<double>& scratch) const;
   // The one output sample `frame` of apply(run, ...), in O(n): for scoring a few frames (the tuner)
   // without smoothing the whole run. Same preconditions; frame < run.size().
   double value_at(std::span<const double> run, std::size_t frame) const;
 
  private:
-  void apply_edges(std::span<const double> in, std::span<double> out) const;
+  // The first and last n/2 outputs of `out` from the first (`head`) and last (`tail`) n inputs.
+  void apply_edges(std::span<const double> head, std::span<const double> tail, std::span<double> out) const;
 
   std::size_t m_window = 1;
   std::vector<double> m_kernel;  // n weights

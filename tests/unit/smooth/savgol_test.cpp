@@ -48,6 +48,26 @@ TEST(Savgol, ValueAtMatchesApplyEverywhere) {
   for (std::size_t i = 0; i < y.size(); ++i) EXPECT_NEAR(filter.value_at(y, i), out[i], 1e-12) << i;
 }
 
+// apply_in_place works through a chunk buffer of 2048 outputs: lengths on both sides of one and
+// several chunks, windows from 1 to longer than a chunk, must all give apply()'s result exactly.
+TEST(Savgol, InPlaceMatchesApplyAcrossChunkBoundaries) {
+  std::vector<double> scratch;
+  for (SavgolOptions o : {SavgolOptions{1, 0}, SavgolOptions{5, 2}, SavgolOptions{19, 13}, SavgolOptions{2101, 3}}) {
+    const SavgolFilter filter(o);
+    for (std::size_t size : {o.window_frames, o.window_frames + 1, std::size_t(2066), std::size_t(2067),
+                             std::size_t(4100), std::size_t(10001)}) {
+      if (size < o.window_frames) continue;
+      std::vector<double> y(size);
+      for (std::size_t i = 0; i < size; ++i) y[i] = std::sin(0.05 * double(i)) + 1e-3 * double(i % 7);
+      std::vector<double> expected(size);
+      filter.apply(y, expected);
+      filter.apply_in_place(y, scratch);
+      for (std::size_t i = 0; i < size; ++i)
+        ASSERT_EQ(y[i], expected[i]) << "n " << o.window_frames << " size " << size << " frame " << i;
+    }
+  }
+}
+
 TEST(Savgol, KernelSumsToOne) {
   for (SavgolOptions o : {SavgolOptions{5, 2}, SavgolOptions{19, 13}, SavgolOptions{61, 1}}) {
     const SavgolFilter filter(o);
