@@ -4,6 +4,7 @@
 #include <numeric>
 
 #include <papilio/core/atomic_file.hpp>
+#include <papilio/core/json_text.hpp>
 #include <papilio/fill/registry.hpp>
 #include <papilio/pipeline/bench_fill.hpp>
 
@@ -61,7 +62,7 @@ Status run_bench_fill(const BenchArgs& args) {
   if (!result) return result.error();
   const bool quiet_stdout = args.json_out == "-" || args.csv_out == "-";
   (quiet_stdout ? std::cerr : std::cout) << tune::format_bench_table(*result);
-  if (args.json_out) PAPILIO_CHECK(write_file_atomic(*args.json_out, tune::bench_to_json(*result).dump(2) + "\n"));
+  if (args.json_out) PAPILIO_CHECK(write_file_atomic(*args.json_out, json_text(tune::bench_to_json(*result), 2) + "\n"));
   if (args.csv_out) PAPILIO_CHECK(write_file_atomic(*args.csv_out, tune::bench_to_csv(*result)));
   return {};
 }

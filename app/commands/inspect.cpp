@@ -5,6 +5,7 @@
 #include <fmt/core.h>
 
 #include <papilio/core/atomic_file.hpp>
+#include <papilio/core/json_text.hpp>
 #include <papilio/fill/mirror_check.hpp>
 #include <papilio/io/capture_io.hpp>
 #include <papilio/io/inspect.hpp>
@@ -56,7 +57,7 @@ Status run_inspect(const InspectArgs& args) {
   nlohmann::json json = io::to_json(summary);
   json["mirror"] = mirror ? fill::mirror_to_json(*mirror) : nlohmann::json(nullptr);
   // Marker names and metadata come from the file and need not be UTF-8: bad bytes become U+FFFD.
-  return write_file_atomic(*args.json_out, json.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
+  return write_file_atomic(*args.json_out, json_text(json, 2) + "\n");
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include <papilio/core/atomic_file.hpp>
+#include <papilio/core/json_text.hpp>
 #include <papilio/fill/registry.hpp>
 #include <papilio/io/capture_io.hpp>
 #include <papilio/pipeline/process.hpp>
@@ -68,7 +69,7 @@ Status run_process(const ProcessArgs& args) {
   if (args.json_out)
     PAPILIO_CHECK(write_file_atomic(  // marker names need not be UTF-8: bad bytes become U+FFFD
         *args.json_out,
-        pipeline::summary_json(result, options).dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n"));
+        json_text(pipeline::summary_json(result, options), 2) + "\n"));
   return {};
 }
 

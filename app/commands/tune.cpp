@@ -5,6 +5,7 @@
 #include <numeric>
 
 #include <papilio/core/atomic_file.hpp>
+#include <papilio/core/json_text.hpp>
 #include <papilio/fill/registry.hpp>
 #include <papilio/pipeline/tune_run.hpp>
 
@@ -55,9 +56,9 @@ Status run_tune(const TuneArgs& args) {
   const bool quiet_stdout = args.json_out == "-" || args.params_out == "-";
   (quiet_stdout ? std::cerr : std::cout) << tune::format_tune_text(run->result, options, run->context);
   if (args.json_out)
-    PAPILIO_CHECK(write_file_atomic(*args.json_out, tune::tune_to_json(run->result, options, run->context).dump(2) + "\n"));
+    PAPILIO_CHECK(write_file_atomic(*args.json_out, json_text(tune::tune_to_json(run->result, options, run->context), 2) + "\n"));
   if (args.params_out)
-    PAPILIO_CHECK(write_file_atomic(*args.params_out, tune::params_json(run->result.all.chosen.config, options.grid.method).dump(2) + "\n"));
+    PAPILIO_CHECK(write_file_atomic(*args.params_out, json_text(tune::params_json(run->result.all.chosen.config, options.grid.method), 2) + "\n"));
   return {};
 }
 

@@ -5,6 +5,7 @@
 #include <fmt/core.h>
 
 #include <papilio/analyze/paper_table2.hpp>
+#include <papilio/core/json_text.hpp>
 
 namespace papilio::analyze {
 namespace {
@@ -188,7 +189,7 @@ std::string flights_json(const std::vector<FlightMetrics>& flights) {
       {"flapping_amplitude_refined_deg", "mean per-wingbeat peak-to-trough of beta (the stroke amplitude)"},
       {"frequencies", "raw FFT bins (bin width rate / N); *_refined: sub-bin least-squares fit"},
       {"docs", "docs/kinematics.md"}};
-  return Json{{"flights", list}, {"summary", summary}, {"definitions", definitions}}.dump(2) + "\n";
+  return json_text(Json{{"flights", list}, {"summary", summary}, {"definitions", definitions}}, 2) + "\n";
 }
 
 std::string flights_csv(const std::vector<FlightMetrics>& flights) {

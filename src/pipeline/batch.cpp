@@ -13,6 +13,7 @@
 #include <fmt/core.h>
 
 #include <papilio/core/atomic_file.hpp>
+#include <papilio/core/json_text.hpp>
 #include <papilio/report/flight_report.hpp>
 
 #include "pipeline/detail/output_names.hpp"
@@ -117,7 +118,7 @@ Status process_file(const BatchOptions& options, BatchFileResult& file) {
   nlohmann::ordered_json record = {{"input", file.input.string()}, {"flight", file.flight},
                                    {"columns", columns_json(file.columns)},
                                    {"process", summary_json(processed, options.process)}};
-  PAPILIO_CHECK(write_file_atomic(outputs[1], record.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) + "\n"));
+  PAPILIO_CHECK(write_file_atomic(outputs[1], json_text(record, 2) + "\n"));
   if (options.report) {
     PAPILIO_TRY(const auto summary,
                 report::write_flight_report(outputs[2], processed.capture, &raw, file.input.string()));
@@ -188,7 +189,7 @@ void run_all(const BatchOptions& options, BatchResult& result, const BatchProgre
 Status write_summaries(const BatchOptions& options, BatchResult& result) {
   const fs::path json_path = options.out_dir / "summary.json";
   const fs::path csv_path = options.out_dir / "summary.csv";
-  PAPILIO_CHECK(write_file_atomic(json_path, batch_summary_json(result, options).dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) + "\n"));
+  PAPILIO_CHECK(write_file_atomic(json_path, json_text(batch_summary_json(result, options), 2) + "\n"));
   PAPILIO_CHECK(write_file_atomic(csv_path, batch_summary_csv(result)));
   result.summaries = {json_path, csv_path};
   return {};

@@ -7,6 +7,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include <papilio/core/json_text.hpp>
+
 #include "report/butterfly_mesh.hpp"
 #include "report/export_common.hpp"
 
@@ -59,7 +61,7 @@ class GlbBuilder {
 
   std::string finish() {
     doc["buffers"] = json::array({{{"byteLength", m_bin.size()}}});
-    std::string text = doc.dump();
+    std::string text = json_text(doc);
     text.resize((text.size() + 3) / 4 * 4, ' ');
     std::string out;
     const std::uint32_t total = std::uint32_t(12 + 8 + text.size() + 8 + m_bin.size());

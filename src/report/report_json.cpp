@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <papilio/core/json_text.hpp>
 #include <papilio/report/rig.hpp>
 
 #include "report/butterfly_mesh.hpp"
@@ -130,7 +131,7 @@ std::string report_json(const Capture& processed, const Capture* raw, const Repo
   if (auto rig = compute_rig(processed)) doc["rig"] = rig_json(*rig);
   else warnings.push_back("no animated butterfly: " + rig.error().message);
   doc["warnings"] = warnings;
-  return doc.dump(-1, ' ', false, json::error_handler_t::replace);
+  return json_text(doc);
 }
 
 }  // namespace papilio::report
