@@ -14,6 +14,7 @@ option(PAPILIO_BUILD_BENCH "Build the Google Benchmark kernels" ON)
 
 include(cmake/warnings.cmake)
 include(cmake/dependencies.cmake)
+include(cmake/precompiled.cmake)
 
 add_subdirectory(src)
 add_subdirectory(app)

@@ -15,4 +15,5 @@ target_include_directories(papilio_lib PUBLIC ${PROJECT_SOURCE_DIR}/include PRIV
 target_link_libraries(papilio_lib
   PUBLIC Eigen3::Eigen fmt::fmt nlohmann_json::nlohmann_json Threads::Threads
   PRIVATE papilio_warnings papilio_sanitizers papilio_fuzz_coverage papilio_xgboost)
+papilio_precompile(papilio_lib)
 target_compile_definitions(papilio_lib PUBLIC PAPILIO_VERSION="${PROJECT_VERSION}")

@@ -15,6 +15,7 @@ target_compile_definitions(papilio_tests PRIVATE
   PAPILIO_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   PAPILIO_BINARY="$<TARGET_FILE:papilio>")
 add_dependencies(papilio_tests papilio)
+papilio_precompile(papilio_tests <gtest/gtest.h>)
 
 include(GoogleTest)
 gtest_discover_tests(papilio_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)

@@ -1,0 +1,16 @@
+# PAPILIO_PCH: precompile the heavy third-party and standard headers once per target instead of
+# parsing them in each of ~190 translation units (Eigen, fmt, nlohmann-json, GoogleTest, CLI11).
+# It only saves build time (CI builds the project twice on 2 cores); every file still includes what
+# it uses, which a build with -DPAPILIO_PCH=OFF checks.
+option(PAPILIO_PCH "Precompile the heavy third-party headers" ON)
+
+set(papilio_pch_common
+  <algorithm> <array> <cmath> <cstddef> <filesystem> <functional> <map> <optional> <span> <string>
+  <string_view> <vector> <Eigen/Core> <Eigen/Geometry> <fmt/format.h> <nlohmann/json.hpp>)
+
+# papilio_precompile(TARGET [HEADER...]): the common set plus the target's own heavy headers.
+function(papilio_precompile target)
+  if(PAPILIO_PCH)
+    target_precompile_headers(${target} PRIVATE ${papilio_pch_common} ${ARGN})
+  endif()
+endfunction()
