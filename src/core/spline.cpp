@@ -7,23 +7,23 @@
 namespace papilio {
 namespace {
 
-std::vector<double> steps(std::span<const double> x) {
-  std::vector<double> h(x.size() - 1);
+// Scratch for building one interpolant: a per-thread buffer, so the many small splines of the
+// fill (several per gap and cross-check window) do not allocate their working arrays each time.
+std::vector<double>& scratch(std::size_t size) {
+  thread_local std::vector<double> buffer;
+  if (buffer.size() < size) buffer.resize(size);
+  return buffer;
+}
+
+// h[i] = x[i+1] - x[i] and delta[i] = (y[i+1] - y[i]) / h[i], into h and delta (x.size() - 1 each).
+void steps_and_slopes(std::span<const double> x, std::span<const double> y, double* h, double* delta) {
   for (std::size_t i = 0; i + 1 < x.size(); ++i) h[i] = x[i + 1] - x[i];
-  return h;
+  for (std::size_t i = 0; i + 1 < x.size(); ++i) delta[i] = (y[i + 1] - y[i]) / h[i];
 }
 
-std::vector<double> slopes(std::span<const double> y, const std::vector<double>& h) {
-  std::vector<double> delta(h.size());
-  for (std::size_t i = 0; i < h.size(); ++i) delta[i] = (y[i + 1] - y[i]) / h[i];
-  return delta;
-}
-
-// Solves a tridiagonal system in place (Thomas algorithm); lower[0] and upper[n-1] are unused.
-// The spline systems are diagonally dominant, so no pivoting is needed.
-void solve_tridiagonal(std::vector<double>& lower, std::vector<double>& diag, std::vector<double>& upper,
-                       std::vector<double>& rhs) {
-  const std::size_t n = diag.size();
+// Solves a tridiagonal system of n rows in place (Thomas algorithm); lower[0] and upper[n-1] are
+// unused. The spline systems are diagonally dominant, so no pivoting is needed.
+void solve_tridiagonal(std::size_t n, double* lower, double* diag, const double* upper, double* rhs) {
   for (std::size_t i = 1; i < n; ++i) {
     const double w = lower[i] / diag[i - 1];
     diag[i] -= w * upper[i - 1];
@@ -33,17 +33,17 @@ void solve_tridiagonal(std::vector<double>& lower, std::vector<double>& diag, st
   for (std::size_t i = n - 1; i-- > 0;) rhs[i] = (rhs[i] - upper[i] * rhs[i + 1]) / diag[i];
 }
 
-// Second derivatives M at the knots of the interpolating cubic spline (n >= 3 knots).
-std::vector<double> second_derivatives(const std::vector<double>& h, const std::vector<double>& delta,
-                                       SplineEnd end) {
-  const std::size_t n = h.size() + 1;
-  std::vector<double> m(n, 0.0);
+// Second derivatives m[0..n) at the knots of the interpolating cubic spline (n >= 3 knots), from
+// h and delta (n - 1 each); `work` holds 4 (n - 2) doubles.
+void second_derivatives(std::size_t n, const double* h, const double* delta, SplineEnd end, double* m,
+                        double* work) {
+  std::fill(m, m + n, 0.0);
   if (n == 3 && end == SplineEnd::not_a_knot) {  // both conditions at the middle knot: one parabola
-    std::fill(m.begin(), m.end(), 2.0 * (delta[1] - delta[0]) / (h[0] + h[1]));
-    return m;
+    std::fill(m, m + n, 2.0 * (delta[1] - delta[0]) / (h[0] + h[1]));
+    return;
   }
   const std::size_t k = n - 2;  // unknowns M[1..n-2]
-  std::vector<double> lower(k), diag(k), upper(k), rhs(k);
+  double *lower = work, *diag = work + k, *upper = work + 2 * k, *rhs = work + 3 * k;
   for (std::size_t r = 0; r < k; ++r) {
     const std::size_t i = r + 1;
     lower[r] = h[i - 1];
@@ -60,14 +60,13 @@ std::vector<double> second_derivatives(const std::vector<double>& h, const std::
     diag[k - 1] = (ha + hb) * (ha + 2.0 * hb) / hb;
     lower[k - 1] = (hb * hb - ha * ha) / hb;
   }
-  solve_tridiagonal(lower, diag, upper, rhs);
-  std::copy(rhs.begin(), rhs.end(), m.begin() + 1);
+  solve_tridiagonal(k, lower, diag, upper, rhs);
+  std::copy(rhs, rhs + k, m + 1);
   if (end == SplineEnd::not_a_knot) {
     m[0] = ((h[0] + h[1]) * m[1] - h[0] * m[2]) / h[1];
     const double ha = h[n - 2], hb = h[n - 3];
     m[n - 1] = ((ha + hb) * m[n - 2] - ha * m[n - 3]) / hb;
   }
-  return m;
 }
 
 int sign(double v) { return (v > 0.0) - (v < 0.0); }
@@ -80,12 +79,12 @@ double pchip_end_slope(double h0, double h1, double d0, double d1) {
   return s;
 }
 
-std::vector<double> pchip_slopes(const std::vector<double>& h, const std::vector<double>& delta) {
-  const std::size_t n = h.size() + 1;
-  std::vector<double> s(n, 0.0);
+// PCHIP slopes s[0..n) at the n knots from h and delta (n - 1 each, n >= 2).
+void pchip_slopes(std::size_t n, const double* h, const double* delta, double* s) {
+  std::fill(s, s + n, 0.0);
   if (n == 2) {
     s[0] = s[1] = delta[0];
-    return s;
+    return;
   }
   for (std::size_t i = 1; i + 1 < n; ++i) {
     const double d0 = delta[i - 1], d1 = delta[i];
@@ -95,21 +94,27 @@ std::vector<double> pchip_slopes(const std::vector<double>& h, const std::vector
   }
   s[0] = pchip_end_slope(h[0], h[1], delta[0], delta[1]);
   s[n - 1] = pchip_end_slope(h[n - 2], h[n - 3], delta[n - 2], delta[n - 3]);
-  return s;
 }
 
 }  // namespace
 
+PiecewiseCubic::PiecewiseCubic(std::span<const double> x) : m_knots(x.size()), m_pieces(std::max<std::size_t>(1, x.size() - 1)) {
+  m_data.resize(m_knots + 4 * m_pieces);
+  std::copy(x.begin(), x.end(), m_data.begin());
+}
+
 std::size_t PiecewiseCubic::piece(double t) const {
-  const std::size_t n_pieces = m_a.size();
-  const auto it = std::upper_bound(m_x.begin(), m_x.end(), t);
-  const std::size_t i = it == m_x.begin() ? 0 : std::size_t(it - m_x.begin()) - 1;
-  return std::min(i, n_pieces - 1);
+  const double* x = m_data.data();
+  const double* it = std::upper_bound(x, x + m_knots, t);
+  const std::size_t i = it == x ? 0 : std::size_t(it - x) - 1;
+  return std::min(i, m_pieces - 1);
 }
 
 double PiecewiseCubic::value(std::size_t i, double t) const {
-  const double u = t - m_x[i];
-  return m_a[i] + u * (m_b[i] + u * (m_c[i] + u * m_d[i]));
+  const double u = t - m_data[i];
+  const double* a = coefficients(0);
+  const double *b = coefficients(1), *c = coefficients(2), *d = coefficients(3);
+  return a[i] + u * (b[i] + u * (c[i] + u * d[i]));
 }
 
 double PiecewiseCubic::operator()(double t) const {
@@ -119,35 +124,36 @@ double PiecewiseCubic::operator()(double t) const {
 
 void PiecewiseCubic::evaluate_sorted(std::span<const double> t, std::span<double> out) const {
   assert(!empty() && t.size() == out.size());
-  const std::size_t last_piece = m_a.size() - 1;
+  const std::size_t last_piece = m_pieces - 1;
+  const double* x = m_data.data();
   std::size_t i = t.empty() ? 0 : piece(t[0]);
   for (std::size_t j = 0; j < t.size(); ++j) {
-    while (i < last_piece && t[j] >= m_x[i + 1]) ++i;
+    while (i < last_piece && t[j] >= x[i + 1]) ++i;
     out[j] = value(i, t[j]);
   }
 }
 
 PiecewiseCubic make_cubic_spline(std::span<const double> x, std::span<const double> y, SplineEnd end) {
   assert(x.size() == y.size());
-  PiecewiseCubic s;
   const std::size_t n = x.size();
-  if (n == 0) return s;
-  s.m_x.assign(x.begin(), x.end());
+  if (n == 0) return PiecewiseCubic();
+  PiecewiseCubic s(x);
+  double *a = s.coefficients(0), *b = s.coefficients(1), *c = s.coefficients(2), *d = s.coefficients(3);
   if (n == 1) {
-    s.m_a = {y[0]};
-    s.m_b = s.m_c = s.m_d = {0.0};
+    a[0] = y[0];
+    b[0] = c[0] = d[0] = 0.0;
     return s;
   }
-  const std::vector<double> h = steps(x), delta = slopes(y, h);
-  const std::vector<double> m = n == 2 ? std::vector<double>(2, 0.0) : second_derivatives(h, delta, end);
-  s.m_a.assign(y.begin(), y.end() - 1);
-  s.m_b.resize(n - 1);
-  s.m_c.resize(n - 1);
-  s.m_d.resize(n - 1);
+  std::vector<double>& work = scratch(2 * (n - 1) + n + 4 * n);
+  double *h = work.data(), *delta = h + (n - 1), *m = delta + (n - 1), *solve = m + n;
+  steps_and_slopes(x, y, h, delta);
+  if (n == 2) std::fill(m, m + 2, 0.0);
+  else second_derivatives(n, h, delta, end, m, solve);
+  std::copy(y.begin(), y.end() - 1, a);
   for (std::size_t i = 0; i + 1 < n; ++i) {
-    s.m_b[i] = delta[i] - h[i] * (2.0 * m[i] + m[i + 1]) / 6.0;
-    s.m_c[i] = m[i] / 2.0;
-    s.m_d[i] = (m[i + 1] - m[i]) / (6.0 * h[i]);
+    b[i] = delta[i] - h[i] * (2.0 * m[i] + m[i + 1]) / 6.0;
+    c[i] = m[i] / 2.0;
+    d[i] = (m[i + 1] - m[i]) / (6.0 * h[i]);
   }
   return s;
 }
@@ -155,17 +161,18 @@ PiecewiseCubic make_cubic_spline(std::span<const double> x, std::span<const doub
 PiecewiseCubic make_pchip(std::span<const double> x, std::span<const double> y) {
   assert(x.size() == y.size());
   if (x.size() < 2) return make_cubic_spline(x, y);
-  PiecewiseCubic s;
   const std::size_t n = x.size();
-  const std::vector<double> h = steps(x), delta = slopes(y, h), d = pchip_slopes(h, delta);
-  s.m_x.assign(x.begin(), x.end());
-  s.m_a.assign(y.begin(), y.end() - 1);
-  s.m_b.assign(d.begin(), d.end() - 1);
-  s.m_c.resize(n - 1);
-  s.m_d.resize(n - 1);
+  PiecewiseCubic s(x);
+  double *a = s.coefficients(0), *b = s.coefficients(1), *c = s.coefficients(2), *d = s.coefficients(3);
+  std::vector<double>& work = scratch(2 * (n - 1) + n);
+  double *h = work.data(), *delta = h + (n - 1), *slope = delta + (n - 1);
+  steps_and_slopes(x, y, h, delta);
+  pchip_slopes(n, h, delta, slope);
+  std::copy(y.begin(), y.end() - 1, a);
+  std::copy(slope, slope + n - 1, b);
   for (std::size_t i = 0; i + 1 < n; ++i) {
-    s.m_c[i] = (3.0 * delta[i] - 2.0 * d[i] - d[i + 1]) / h[i];
-    s.m_d[i] = (d[i] + d[i + 1] - 2.0 * delta[i]) / (h[i] * h[i]);
+    c[i] = (3.0 * delta[i] - 2.0 * slope[i] - slope[i + 1]) / h[i];
+    d[i] = (slope[i] + slope[i + 1] - 2.0 * delta[i]) / (h[i] * h[i]);
   }
   return s;
 }

@@ -42,9 +42,9 @@ void score_window(const WingContext& c, std::size_t g_first, std::size_t g_last,
   std::vector<std::size_t> at;
   for (std::size_t f = span.first; f <= span.last; ++f) {
     const bool hidden = long(f) >= w_first && long(f) <= w_last;
-    const bool measured = is_measured_sample(c.capture, f, c.wing);
+    const bool measured = c.has(f, WingContext::k_wing_measured);
     span.known.push_back(measured && !hidden);
-    if (hidden && measured && is_measured_sample(c.capture, f, c.other)) at.push_back(f);
+    if (hidden && c.has(f, WingContext::k_wing_measured | WingContext::k_other_measured)) at.push_back(f);
   }
   if (at.empty()) return;
   const WingPredictions p = predict_wing(c, span, at);

@@ -24,10 +24,8 @@ std::vector<double> roll_series(const WingContext& c, const FrameSpan& s) {
   std::vector<double> x, y;
   for (std::size_t i = 0; i < span_size(s); ++i) {
     const std::size_t f = s.first + i;
-    if (!s.known[i] || !is_measured_sample(c.capture, f, c.thorax) || !is_measured_sample(c.capture, f, c.other))
-      continue;
-    const double phi = roll_from_wing_vector(c.planes.axes[f], c.planes.n_zero[f], c.capture.position(f, c.wing),
-                                             c.capture.position(f, c.other));
+    if (!s.known[i]) continue;
+    const double phi = c.raw_roll_rad[f];  // NaN unless thorax and other wing are measured too
     if (std::isnan(phi)) continue;
     // The plane is the same for phi and phi +- pi: keep phi continuous.
     const double v = y.empty() ? phi : phi + std::round((y.back() - phi) / M_PI) * M_PI;
@@ -56,8 +54,8 @@ std::vector<Eigen::Vector3d> mirror_base(const WingContext& c, const FrameSpan& 
   std::vector<Eigen::Vector3d> base(span_size(s), k_nan3);
   for (std::size_t i = 0; i < base.size(); ++i) {
     const std::size_t f = s.first + i;
-    if (!is_measured_sample(c.capture, f, c.other) || c.capture.is_missing(f, c.thorax) || std::isnan(phi[i]) ||
-        !c.planes.n_zero[f].allFinite())
+    if (!c.has(f, WingContext::k_other_measured | WingContext::k_thorax_present | WingContext::k_plane) ||
+        std::isnan(phi[i]))
       continue;
     const Eigen::Vector3d n = actual_normal(c.planes.axes[f], c.planes.n_zero[f], phi[i]);
     base[i] = mirror_point(c.capture.position(f, c.other), c.capture.position(f, c.thorax), n);
@@ -132,6 +130,24 @@ std::vector<Eigen::Vector3d> add_residual(const FrameSpan& s, const std::vector<
 
 bool is_measured_sample(const Capture& capture, std::size_t frame, std::size_t marker) {
   return is_measured(capture.fill(frame, marker)) && !capture.is_missing(frame, marker);
+}
+
+WingContext::WingContext(const Capture& capture_, const BodyPlanes& planes_, std::size_t thorax_, std::size_t wing_,
+                         std::size_t other_, double period_frames_)
+    : capture(capture_), planes(planes_), thorax(thorax_), wing(wing_), other(other_), period_frames(period_frames_),
+      flags(capture_.n_frames(), 0), raw_roll_rad(capture_.n_frames(), k_nan) {
+  for (std::size_t f = 0; f < capture.n_frames(); ++f) {
+    std::uint8_t bits = 0;
+    if (is_measured_sample(capture, f, wing)) bits |= k_wing_measured;
+    if (is_measured_sample(capture, f, other)) bits |= k_other_measured;
+    if (is_measured_sample(capture, f, thorax)) bits |= k_thorax_measured;
+    if (!capture.is_missing(f, thorax)) bits |= k_thorax_present;
+    if (planes.n_zero[f].allFinite()) bits |= k_plane;
+    flags[f] = bits;
+    if (has(f, k_wing_measured | k_other_measured | k_thorax_measured))
+      raw_roll_rad[f] = roll_from_wing_vector(planes.axes[f], planes.n_zero[f], capture.position(f, wing),
+                                              capture.position(f, other));
+  }
 }
 
 BodyPlanes body_planes(const Capture& capture, std::size_t thorax, const FillOptions& options) {

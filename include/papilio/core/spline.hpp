@@ -22,9 +22,9 @@ class PiecewiseCubic {
  public:
   PiecewiseCubic() = default;
 
-  bool empty() const { return m_x.empty(); }
-  double x_min() const { return m_x.front(); }
-  double x_max() const { return m_x.back(); }
+  bool empty() const { return m_knots == 0; }
+  double x_min() const { return m_data.front(); }
+  double x_max() const { return m_data[m_knots - 1]; }
 
   // Value at t. Precondition: !empty().
   double operator()(double t) const;
@@ -34,11 +34,16 @@ class PiecewiseCubic {
  private:
   friend PiecewiseCubic make_cubic_spline(std::span<const double>, std::span<const double>, SplineEnd);
   friend PiecewiseCubic make_pchip(std::span<const double>, std::span<const double>);
+  explicit PiecewiseCubic(std::span<const double> x);  // the knots; coefficients to be set
+  double* coefficients(int power) { return m_data.data() + m_knots + std::size_t(power) * m_pieces; }
+  const double* coefficients(int power) const { return m_data.data() + m_knots + std::size_t(power) * m_pieces; }
   std::size_t piece(double t) const;
   double value(std::size_t i, double t) const;
 
-  std::vector<double> m_x;  // knots; one piece fewer than knots (one piece for a single knot)
-  std::vector<double> m_a, m_b, m_c, m_d;
+  // One piece fewer than knots (one piece for a single knot). One buffer: the knots, then the
+  // coefficients a, b, c, d of every piece (one allocation per interpolant).
+  std::size_t m_knots = 0, m_pieces = 0;
+  std::vector<double> m_data;
 };
 
 // Interpolating cubic spline through (x[i], y[i]). Preconditions: x strictly increasing, sizes

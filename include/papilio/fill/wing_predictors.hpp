@@ -11,6 +11,7 @@
 //                    the edges: the neighbouring wingbeats of the same wing.
 // Positions in mm, frames 0-based; NaN where a predictor cannot say anything.
 #include <array>
+#include <cstdint>
 #include <cstddef>
 #include <span>
 #include <vector>
@@ -35,11 +36,31 @@ struct BodyPlanes {
 BodyPlanes body_planes(const Capture& capture, std::size_t thorax, const FillOptions& options);
 
 // One wing to predict and the other to mirror. The capture's thorax must be filled already.
+// The constructor reads, once per frame, what every span of every gap asks again (about sixty
+// times per frame on a 500 Hz capture): which samples are measured, and the roll angle of the
+// wing vector. The capture must not change while the context is in use.
 struct WingContext {
+  WingContext(const Capture& capture, const BodyPlanes& planes, std::size_t thorax, std::size_t wing,
+              std::size_t other, double period_frames);
+
   const Capture& capture;
   const BodyPlanes& planes;
   std::size_t thorax = 0, wing = 0, other = 0;
   double period_frames = k_nan;  // wingbeat (frames); NaN disables the periodic predictors
+
+  // Per-frame flags (bits below).
+  enum : std::uint8_t {
+    k_wing_measured = 1,    // is_measured_sample(wing)
+    k_other_measured = 2,   // is_measured_sample(other)
+    k_thorax_measured = 4,  // is_measured_sample(thorax)
+    k_thorax_present = 8,   // the thorax is finite (measured or filled)
+    k_plane = 16,           // the reference normal n_zero is finite
+  };
+  bool has(std::size_t frame, std::uint8_t flag) const { return (flags[frame] & flag) == flag; }
+  std::vector<std::uint8_t> flags;
+  // roll_from_wing_vector (model_fill.hpp) where thorax and both wings are measured, else NaN
+  // (rad, not unwrapped).
+  std::vector<double> raw_roll_rad;
 };
 
 // Frames [first, last] the predictors look at; known[f - first]: the wing's sample at f may be used
