@@ -91,6 +91,14 @@ void load_sidecar_if_present(const fs::path& path, Capture& capture) {
     capture.warnings.push_back(status.error().message + "; fill record not loaded");
 }
 
+// The reader's result: streamed from the file when the format can, else parsed from its bytes.
+Expected<Capture> parse_with(const FormatEntry& format, const fs::path& path, const std::string& source,
+                             std::optional<double> rate_hz) {
+  if (format.read_path) return format.read_path(path, source, rate_hz);
+  PAPILIO_TRY(const std::string bytes, read_file(path));
+  return format.parse(bytes, source, rate_hz);
+}
+
 }  // namespace
 
 bool MarkerMap::empty() const {
@@ -166,12 +174,7 @@ Expected<Capture> read_capture(const fs::path& path, const ReadOptions& options)
   PAPILIO_TRY(const std::string head, read_file_head(path, 4096));  // enough to choose the reader
   if (head.empty()) return bad_data(source + ": empty file");
   PAPILIO_TRY(const FormatEntry* format, choose_reader(source, extension_of(path), head, options.format));
-  auto parsed = [&]() -> Expected<Capture> {
-    if (format->read_path) return format->read_path(path, source, options.rate_hz);
-    PAPILIO_TRY(const std::string bytes, read_file(path));
-    return format->parse(bytes, source, options.rate_hz);
-  }();
-  PAPILIO_TRY(Capture capture, std::move(parsed));
+  PAPILIO_TRY(Capture capture, parse_with(*format, path, source, options.rate_hz));
   PAPILIO_CHECK(check_unique_names(capture, source));
   PAPILIO_CHECK(check_plausible_positions(capture, source));
   capture.metadata["format"] = std::string(format->name);

@@ -63,7 +63,7 @@ std::vector<std::pair<int, const char*>> all_flights() {
   return cases;
 }
 INSTANTIATE_TEST_SUITE_P(AllTwelve, ProcessSharedFlight, ::testing::ValuesIn(all_flights()),
-                         [](const auto& info) { return "flight" + std::to_string(info.param.first) + "_" + info.param.second; });
+                         [](const auto& p) { return "flight" + std::to_string(p.param.first) + "_" + p.param.second; });
 
 struct BadInput {
   const char* name;
@@ -105,7 +105,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"rate_zero", rows(40, k_row), {"--rate", "0"}, 2, "rate"},
         BadInput{"window_longer", rows(10, k_row), {}, 1, "--sg-window"},
         BadInput{"order_not_below_window", rows(40, k_row), {"--sg-window", "9", "--sg-order", "9"}, 2, "--sg-order"}),
-    [](const auto& info) { return std::string(info.param.name); });
+    [](const auto& p) { return std::string(p.param.name); });
 
 }  // namespace
 }  // namespace papilio::test

@@ -60,7 +60,9 @@ TEST(CliSynth, OptionsReachTheGenerator) {
   const auto r = run_papilio({"synth", "-o", (dir / "s.txt").string(), "--duration-s", "0.3", "--rate", "250",
                               "--missing-fraction", "0", "--asymmetry", "none"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  const auto observed = io::read_capture(dir / "s.txt", {.rate_hz = 250.0});
+  io::ReadOptions at_250_hz;
+  at_250_hz.rate_hz = 250.0;
+  const auto observed = io::read_capture(dir / "s.txt", at_250_hz);
   ASSERT_TRUE(observed.has_value()) << observed.error().message;
   EXPECT_EQ(observed->n_frames(), 75u);
   EXPECT_EQ(missing_samples(*observed), 0u);

@@ -129,9 +129,9 @@ TEST_P(FillGapsWindow, MatchesTheInterpolantThroughAllKnots) {
 
 INSTANTIATE_TEST_SUITE_P(Interpolants, FillGapsWindow,
                          ::testing::Values(Interpolant::cubic_not_a_knot, Interpolant::cubic_natural, Interpolant::pchip),
-                         [](const auto& info) {
-                           return info.param == Interpolant::pchip ? "pchip"
-                                  : info.param == Interpolant::cubic_natural ? "natural" : "not_a_knot";
+                         [](const auto& p) {
+                           return p.param == Interpolant::pchip ? "pchip"
+                                  : p.param == Interpolant::cubic_natural ? "natural" : "not_a_knot";
                          });
 
 }  // namespace

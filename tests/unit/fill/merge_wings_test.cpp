@@ -114,7 +114,9 @@ TEST(MergeWings, ThreeMarkerCapturePassesThroughUnchanged) {
   for (std::size_t m = 0; m < 3; ++m)
     for (std::size_t f = 0; f < three.n_frames(); ++f) {
       EXPECT_EQ(out.is_missing(f, m), three.is_missing(f, m));
-      if (!three.is_missing(f, m)) EXPECT_EQ(out.position(f, m), three.position(f, m));
+      if (!three.is_missing(f, m)) {
+        EXPECT_EQ(out.position(f, m), three.position(f, m));
+      }
       EXPECT_EQ(out.fill(f, m), three.fill(f, m));
     }
   EXPECT_EQ(out.metadata.count("merge.offset_frame"), 0u);

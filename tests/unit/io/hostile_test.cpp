@@ -42,11 +42,13 @@ TEST_P(HostileFormat, AnInfiniteCoordinateNeverRoundTrips) {
   capture.series(0, 0)[3] = std::numeric_limits<double>::infinity();
   test::TempDir dir;
   const auto path = dir / ("inf." + GetParam());
-  if (write_capture(path, capture)) EXPECT_FALSE(read_capture(path)) << GetParam();
+  if (write_capture(path, capture)) {
+    EXPECT_FALSE(read_capture(path)) << GetParam();
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(EveryFormat, HostileFormat, ::testing::Values("txt", "tsv", "csv", "trc", "c3d"),
-                         [](const auto& info) { return info.param; });
+                         [](const auto& p) { return p.param; });
 
 class DuplicateNames : public ::testing::TestWithParam<std::string> {};
 
@@ -59,7 +61,7 @@ TEST_P(DuplicateNames, AreRefusedNamingBothMarkers) {
 // txt names its three markers by role in the header, so it cannot carry a duplicate; C3D renames
 // repeated labels instead (vendor files repeat them; see the next test).
 INSTANTIATE_TEST_SUITE_P(NamedFormats, DuplicateNames, ::testing::Values("tsv", "csv", "trc"),
-                         [](const auto& info) { return info.param; });
+                         [](const auto& p) { return p.param; });
 
 TEST(HostileC3d, RepeatedPointLabelsAreRenamedWithAWarning) {
   Capture capture = test::flapping_capture(50);
