@@ -18,9 +18,10 @@ constexpr double k_roll_blend_rad = 0.25;
 
 std::size_t span_size(const FrameSpan& s) { return s.last - s.first + 1; }
 
-// phi (rad) at every frame of the span from the frames with thorax, other wing and known wing,
-// unwrapped by pi, blended cubic/PCHIP across, held beyond the ends; all NaN without samples.
-std::vector<double> roll_series(const WingContext& c, const FrameSpan& s) {
+// phi (rad) at the span's frames `local` (ascending offsets from s.first) from the frames with
+// thorax, other wing and known wing, unwrapped by pi, blended cubic/PCHIP across, held beyond the
+// ends; all NaN without samples.
+std::vector<double> roll_at(const WingContext& c, const FrameSpan& s, const std::vector<std::size_t>& local) {
   std::vector<double> x, y;
   for (std::size_t i = 0; i < span_size(s); ++i) {
     const std::size_t f = s.first + i;
@@ -32,11 +33,11 @@ std::vector<double> roll_series(const WingContext& c, const FrameSpan& s) {
     x.push_back(double(f));
     y.push_back(v);
   }
-  std::vector<double> phi(span_size(s), k_nan);
+  std::vector<double> phi(local.size(), k_nan);
   if (x.empty()) return phi;
   const PiecewiseCubic cubic = make_cubic_spline(x, y), monotone = make_pchip(x, y);
   std::vector<double> t(phi.size()), a(phi.size()), b(phi.size());
-  for (std::size_t i = 0; i < phi.size(); ++i) t[i] = std::clamp(double(s.first + i), x.front(), x.back());
+  for (std::size_t i = 0; i < phi.size(); ++i) t[i] = std::clamp(double(s.first + local[i]), x.front(), x.back());
   cubic.evaluate_sorted(t, a);  // one pass over the pieces instead of a search per frame
   monotone.evaluate_sorted(t, b);
   for (std::size_t i = 0; i < phi.size(); ++i) {
@@ -47,18 +48,25 @@ std::vector<double> roll_series(const WingContext& c, const FrameSpan& s) {
   return phi;
 }
 
-// Mirror of the other wing at every frame of the span; NaN where it is not measured or the plane
-// is undefined.
-std::vector<Eigen::Vector3d> mirror_base(const WingContext& c, const FrameSpan& s) {
-  const std::vector<double> phi = roll_series(c, s);
-  std::vector<Eigen::Vector3d> base(span_size(s), k_nan3);
-  for (std::size_t i = 0; i < base.size(); ++i) {
+// Mirror of the other wing at the span's frames the predictors read: the known ones (the residual's
+// samples) and `at`. NaN elsewhere, and where the other wing is not measured or the plane is
+// undefined.
+std::vector<Eigen::Vector3d> mirror_base(const WingContext& c, const FrameSpan& s, std::span<const std::size_t> at) {
+  std::vector<std::size_t> local;
+  for (std::size_t i = 0, j = 0; i < span_size(s); ++i) {
     const std::size_t f = s.first + i;
-    if (!c.has(f, WingContext::k_other_measured | WingContext::k_thorax_present | WingContext::k_plane) ||
-        std::isnan(phi[i]))
-      continue;
-    const Eigen::Vector3d n = actual_normal(c.planes.axes[f], c.planes.n_zero[f], phi[i]);
-    base[i] = mirror_point(c.capture.position(f, c.other), c.capture.position(f, c.thorax), n);
+    while (j < at.size() && at[j] < f) ++j;
+    const bool read = s.known[i] || (j < at.size() && at[j] == f);
+    if (read && c.has(f, WingContext::k_other_measured | WingContext::k_thorax_present | WingContext::k_plane))
+      local.push_back(i);
+  }
+  const std::vector<double> phi = roll_at(c, s, local);
+  std::vector<Eigen::Vector3d> base(span_size(s), k_nan3);
+  for (std::size_t k = 0; k < local.size(); ++k) {
+    if (std::isnan(phi[k])) continue;
+    const std::size_t f = s.first + local[k];
+    const Eigen::Vector3d n = actual_normal(c.planes.axes[f], c.planes.n_zero[f], phi[k]);
+    base[local[k]] = mirror_point(c.capture.position(f, c.other), c.capture.position(f, c.thorax), n);
   }
   return base;
 }
@@ -159,7 +167,7 @@ BodyPlanes body_planes(const Capture& capture, std::size_t thorax, const FillOpt
 
 WingPredictions predict_wing(const WingContext& context, const FrameSpan& span, std::span<const std::size_t> at) {
   WingPredictions out;
-  const std::vector<Eigen::Vector3d> mirror = mirror_base(context, span);
+  const std::vector<Eigen::Vector3d> mirror = mirror_base(context, span, at);
   out.mirror = residual_at(context, span, mirror, at);
   using enum WingPredictor;
   out.value[std::size_t(mirror_residual)] = add_residual(span, mirror, out.mirror, at, false);

@@ -70,7 +70,7 @@ struct FrameSpan {
   std::vector<bool> known;
 };
 
-// Every predictor at the frames `at` (inside the span, none known): value[p][i] for predictor p at
+// Every predictor at the frames `at` (ascending, inside the span, none known): value[p][i] for predictor p at
 // at[i]; `mirror` holds the mirror residual's estimates at at[i] for the error model.
 struct WingPredictions {
   std::array<std::vector<Eigen::Vector3d>, k_n_predictors> value;
