@@ -8,7 +8,8 @@
 #   rss      papilio's peak resident memory / the capture's size in doubles (target <= 3x)
 # Usage: bash bench/compare.sh [FRAMES...]   default: the shared flights, then 1000000 frames.
 # Large captures are made with `papilio synth` at 500 Hz, the rate of the paper's captures, in pieces
-# of 250k frames (500 s; synth caps a file at 600 s) with different seeds, concatenated.
+# of 250k frames (500 s; synth caps a file at 600 s) with different seeds, concatenated. Each
+# synthetic input is run twice: the default fill, and `--method paper`, the fill the reference has.
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 papilio=${PAPILIO:-$here/build/app/papilio}
@@ -25,12 +26,15 @@ measure() {
 # The last JSON line of a program's stderr (its stage timings).
 stage_json() { grep '^{' "$work/err.txt" | tail -1; }
 
-row() {  # label input frames
-  measure "$papilio" process "$2" -o "$work/p.txt" --timings
+row() {  # label input frames [papilio process options...]
+  local label=$1 input=$2 n=$3; shift 3
+  measure "$papilio" process "$input" -o "$work/p.txt" --timings "$@"
   read -r p_s p_kb < "$work/time.txt"; p_json=$(stage_json)
-  measure "$python" "$here/bench/reference.py" "$2" "$work/r.txt"
-  read -r r_s r_kb < "$work/time.txt"; r_json=$(stage_json)
-  "$python" - "$1" "$2" "$3" "$p_s" "$p_kb" "$r_s" "$r_kb" "$p_json" "$r_json" <<'EOF'
+  if [[ ${ref_input:-} != "$input" ]]; then  # the reference once per input
+    measure "$python" "$here/bench/reference.py" "$input" "$work/r.txt"
+    read -r r_s r_kb < "$work/time.txt"; r_json=$(stage_json); ref_input=$input
+  fi
+  "$python" - "$label" "$input" "$n" "$p_s" "$p_kb" "$r_s" "$r_kb" "$p_json" "$r_json" <<'EOF'
 import json, os, sys
 label, path, frames, p_s, p_kb, r_s, r_kb, p_json, r_json = sys.argv[1:]
 p, r = json.loads(p_json), json.loads(r_json)
@@ -61,4 +65,7 @@ for n in "${frames[@]}"; do
   done
   rm -f "$work/chunk.txt" "$work/chunk.truth.txt"
   row "synthetic $n frames" "$big" "$n"
+  # The same input with the paper's method, the fill the reference implements: the stages compared
+  # like for like (the default papilio fill does about 20 predictions per gap; docs/performance.md).
+  row "  --method paper" "$big" "$n" --method paper
 done

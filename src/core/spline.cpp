@@ -219,6 +219,7 @@ void fill_run(std::span<double> series, const std::vector<std::size_t>& known, s
 
 std::size_t fill_gaps(std::span<double> series, bool extrapolate, Interpolant how) {
   std::vector<std::size_t> known;
+  known.reserve(std::size_t(std::count_if(series.begin(), series.end(), [](double v) { return !std::isnan(v); })));
   for (std::size_t i = 0; i < series.size(); ++i)
     if (!std::isnan(series[i])) known.push_back(i);
   if (known.empty() || known.size() == series.size()) return 0;

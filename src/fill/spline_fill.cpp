@@ -4,6 +4,7 @@
 
 #include <fmt/core.h>
 
+#include <papilio/core/parallel.hpp>
 #include <papilio/core/spline.hpp>
 
 namespace papilio::fill {
@@ -23,7 +24,7 @@ SplineFillCount spline_fill_marker(Capture& capture, std::size_t marker, bool ex
   for (std::size_t f = 0; f < capture.n_frames(); ++f)
     if (capture.is_missing(f, marker)) was_missing.push_back(f);
   if (was_missing.empty()) return count;
-  for (int axis = 0; axis < 3; ++axis) fill_gaps(capture.series(marker, axis), extrapolate);
+  parallel_for(3, 0, [&](std::size_t axis) { fill_gaps(capture.series(marker, int(axis)), extrapolate); });
   for (std::size_t f : was_missing) {
     if (capture.is_missing(f, marker)) continue;
     const bool inside = f > known.first && f < known.last;

@@ -4,6 +4,7 @@
 
 #include <fmt/core.h>
 
+#include <papilio/core/parallel.hpp>
 #include <papilio/core/spline.hpp>
 #include <papilio/fill/spline_fill.hpp>
 
@@ -78,14 +79,16 @@ std::vector<Eigen::Vector3d> body_axes(const Capture& capture, std::size_t thora
   std::vector<Eigen::Vector3d> axes(capture.n_frames(), k_nan3);
   const FiniteRange known = finite_range(capture.series(thorax, 0));
   if (known.empty()) return axes;
-  for (std::size_t f = known.first; f <= known.last; ++f) {
-    if (capture.is_missing(f, thorax)) continue;
-    std::size_t start = f;
-    if (start + step_m > known.last) start = known.last >= known.first + step_m ? known.last - step_m : known.first;
-    const std::size_t end = std::min(start + step_m, known.last);
-    const Eigen::Vector3d axis = capture.position(end, thorax) - capture.position(start, thorax);
-    if (is_finite(axis) && axis.squaredNorm() > 0.0) axes[f] = axis;
-  }
+  parallel_blocks(known.last - known.first + 1, k_frames_per_block, [&](std::size_t lo, std::size_t hi) {
+    for (std::size_t f = known.first + lo; f < known.first + hi; ++f) {
+      if (capture.is_missing(f, thorax)) continue;
+      std::size_t start = f;
+      if (start + step_m > known.last) start = known.last >= known.first + step_m ? known.last - step_m : known.first;
+      const std::size_t end = std::min(start + step_m, known.last);
+      const Eigen::Vector3d axis = capture.position(end, thorax) - capture.position(start, thorax);
+      if (is_finite(axis) && axis.squaredNorm() > 0.0) axes[f] = axis;
+    }
+  });
   return axes;
 }
 

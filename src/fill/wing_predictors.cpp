@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include <papilio/core/parallel.hpp>
 #include <papilio/core/spline.hpp>
 #include <papilio/fill/model_fill.hpp>
 #include <papilio/fill/symmetric.hpp>
@@ -144,24 +145,28 @@ WingContext::WingContext(const Capture& capture_, const BodyPlanes& planes_, std
                          std::size_t other_, double period_frames_)
     : capture(capture_), planes(planes_), thorax(thorax_), wing(wing_), other(other_), period_frames(period_frames_),
       flags(capture_.n_frames(), 0), raw_roll_rad(capture_.n_frames(), k_nan) {
-  for (std::size_t f = 0; f < capture.n_frames(); ++f) {
-    std::uint8_t bits = 0;
-    if (is_measured_sample(capture, f, wing)) bits |= k_wing_measured;
-    if (is_measured_sample(capture, f, other)) bits |= k_other_measured;
-    if (is_measured_sample(capture, f, thorax)) bits |= k_thorax_measured;
-    if (!capture.is_missing(f, thorax)) bits |= k_thorax_present;
-    if (planes.n_zero[f].allFinite()) bits |= k_plane;
-    flags[f] = bits;
-    if (has(f, k_wing_measured | k_other_measured | k_thorax_measured))
-      raw_roll_rad[f] = roll_from_wing_vector(planes.axes[f], planes.n_zero[f], capture.position(f, wing),
-                                              capture.position(f, other));
-  }
+  parallel_blocks(capture.n_frames(), k_frames_per_block, [&](std::size_t lo, std::size_t hi) {
+    for (std::size_t f = lo; f < hi; ++f) {
+      std::uint8_t bits = 0;
+      if (is_measured_sample(capture, f, wing)) bits |= k_wing_measured;
+      if (is_measured_sample(capture, f, other)) bits |= k_other_measured;
+      if (is_measured_sample(capture, f, thorax)) bits |= k_thorax_measured;
+      if (!capture.is_missing(f, thorax)) bits |= k_thorax_present;
+      if (planes.n_zero[f].allFinite()) bits |= k_plane;
+      flags[f] = bits;
+      if (has(f, k_wing_measured | k_other_measured | k_thorax_measured))
+        raw_roll_rad[f] = roll_from_wing_vector(planes.axes[f], planes.n_zero[f], capture.position(f, wing),
+                                                capture.position(f, other));
+    }
+  });
 }
 
 BodyPlanes body_planes(const Capture& capture, std::size_t thorax, const FillOptions& options) {
   BodyPlanes p{body_axes(capture, thorax, options.step_m), {}};
   p.n_zero.resize(p.axes.size());
-  for (std::size_t f = 0; f < p.axes.size(); ++f) p.n_zero[f] = reference_normal(p.axes[f], options.plane_height_mm);
+  parallel_blocks(p.axes.size(), k_frames_per_block, [&](std::size_t lo, std::size_t hi) {
+    for (std::size_t f = lo; f < hi; ++f) p.n_zero[f] = reference_normal(p.axes[f], options.plane_height_mm);
+  });
   return p;
 }
 

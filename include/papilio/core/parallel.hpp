@@ -13,4 +13,13 @@ std::size_t thread_count(std::size_t requested);
 // Called from inside a job, it runs serially on that worker (no nested thread explosion).
 void parallel_for(std::size_t n_jobs, std::size_t n_threads, const std::function<void(std::size_t)>& job);
 
+// Frames per block of a per-frame loop: large enough that a block costs far more than handing it
+// to a thread, small enough that two cores share a 1M-frame capture evenly.
+inline constexpr std::size_t k_frames_per_block = 65536;
+
+// parallel_for over [0, n) cut into blocks of `block` items (the last may be shorter):
+// block_job(first, end) for each, on every core. For per-frame loops whose iterations are
+// independent; below one block it runs inline.
+void parallel_blocks(std::size_t n, std::size_t block, const std::function<void(std::size_t, std::size_t)>& block_job);
+
 }  // namespace papilio
