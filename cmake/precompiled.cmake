@@ -13,10 +13,10 @@ function(papilio_precompile target)
   if(PAPILIO_PCH)
     target_precompile_headers(${target} PRIVATE ${papilio_pch_common} ${ARGN})
     # From a precompiled header GCC 12 no longer treats libstdc++ as a system header, and reports
-    # its false positives in inlined std::string code (-Warray-bounds, -Wstringop-overflow and
-    # -Wrestrict, seen in c3d_reader.cpp and tests). Bounds are checked by ASan in CI.
+    # its false positives in inlined std::string code (-Warray-bounds, -Wstringop-overflow/overread,
+    # -Wrestrict; seen in c3d_reader.cpp, the CLI and tests). Bounds are checked by ASan in CI.
     if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
-      target_compile_options(${target} PRIVATE -Wno-array-bounds -Wno-stringop-overflow -Wno-restrict)
+      target_compile_options(${target} PRIVATE -Wno-array-bounds -Wno-stringop-overflow -Wno-stringop-overread -Wno-restrict)
     endif()
   endif()
 endfunction()

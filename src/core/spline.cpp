@@ -7,13 +7,28 @@
 namespace papilio {
 namespace {
 
-// Scratch for building one interpolant: a per-thread buffer, so the many small splines of the
-// fill (several per gap and cross-check window) do not allocate their working arrays each time.
-std::vector<double>& scratch(std::size_t size) {
-  thread_local std::vector<double> buffer;
-  if (buffer.size() < size) buffer.resize(size);
-  return buffer;
-}
+// Scratch for building one interpolant. The fill's many small splines (several per gap and
+// cross-check window) reuse a per-thread buffer instead of allocating their working arrays each
+// time; a large one (a whole-capture spline) gets its own, freed on return, so that no thread keeps
+// megabytes for the rest of the run.
+class Scratch {
+ public:
+  explicit Scratch(std::size_t size) {
+    constexpr std::size_t k_reused_doubles = 1 << 14;  // 128 KB
+    if (size > k_reused_doubles) {
+      m_own.resize(size);
+      m_data = m_own.data();
+      return;
+    }
+    thread_local std::vector<double> buffer(k_reused_doubles);
+    m_data = buffer.data();
+  }
+  double* data() { return m_data; }
+
+ private:
+  std::vector<double> m_own;
+  double* m_data = nullptr;
+};
 
 // h[i] = x[i+1] - x[i] and delta[i] = (y[i+1] - y[i]) / h[i], into h and delta (x.size() - 1 each).
 void steps_and_slopes(std::span<const double> x, std::span<const double> y, double* h, double* delta) {
@@ -144,7 +159,7 @@ PiecewiseCubic make_cubic_spline(std::span<const double> x, std::span<const doub
     b[0] = c[0] = d[0] = 0.0;
     return s;
   }
-  std::vector<double>& work = scratch(2 * (n - 1) + n + 4 * n);
+  Scratch work(2 * (n - 1) + n + 4 * n);
   double *h = work.data(), *delta = h + (n - 1), *m = delta + (n - 1), *solve = m + n;
   steps_and_slopes(x, y, h, delta);
   if (n == 2) std::fill(m, m + 2, 0.0);
@@ -164,7 +179,7 @@ PiecewiseCubic make_pchip(std::span<const double> x, std::span<const double> y) 
   const std::size_t n = x.size();
   PiecewiseCubic s(x);
   double *a = s.coefficients(0), *b = s.coefficients(1), *c = s.coefficients(2), *d = s.coefficients(3);
-  std::vector<double>& work = scratch(2 * (n - 1) + n);
+  Scratch work(2 * (n - 1) + n);
   double *h = work.data(), *delta = h + (n - 1), *slope = delta + (n - 1);
   steps_and_slopes(x, y, h, delta);
   pchip_slopes(n, h, delta, slope);
