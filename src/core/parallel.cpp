@@ -39,10 +39,6 @@ void parallel_for(std::size_t n_jobs, std::size_t n_threads, const std::function
 
 void parallel_blocks(std::size_t n, std::size_t block, const std::function<void(std::size_t, std::size_t)>& block_job) {
   block = std::max<std::size_t>(1, block);
-  if (n <= block) {
-    if (n > 0) block_job(0, n);
-    return;
-  }
   parallel_for((n + block - 1) / block, 0,
                [&](std::size_t b) { block_job(b * block, std::min(n, (b + 1) * block)); });
 }

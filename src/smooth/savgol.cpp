@@ -166,7 +166,7 @@ Status smooth_capture(Capture& capture, const SavgolOptions& options, std::vecto
   const SavgolFilter filter(options);
   // Every coordinate series on its own core; the notes come from each marker's x series, in order.
   std::vector<std::vector<ShortRun>> short_runs(capture.n_markers());
-  parallel_for(3 * capture.n_markers(), thread_count(0), [&](std::size_t job) {
+  parallel_for(3 * capture.n_markers(), 0, [&](std::size_t job) {
     const std::size_t m = job / 3;
     const int axis = int(job % 3);
     std::vector<ShortRun> runs = smooth_series(capture.series(m, axis), filter);

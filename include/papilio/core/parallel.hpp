@@ -19,7 +19,7 @@ inline constexpr std::size_t k_frames_per_block = 65536;
 
 // parallel_for over [0, n) cut into blocks of `block` items (the last may be shorter):
 // block_job(first, end) for each, on every core. For per-frame loops whose iterations are
-// independent; below one block it runs inline.
+// independent; a single block runs inline (parallel_for starts no thread for one job).
 void parallel_blocks(std::size_t n, std::size_t block, const std::function<void(std::size_t, std::size_t)>& block_job);
 
 }  // namespace papilio
