@@ -47,7 +47,7 @@ void score_window(const WingContext& c, std::size_t g_first, std::size_t g_last,
     if (hidden && c.has(f, WingContext::k_wing_measured | WingContext::k_other_measured)) at.push_back(f);
   }
   if (at.empty()) return;
-  const WingPredictions p = predict_wing(c, span, at);
+  const WingPredictions p = predict_wing(c, span, at, Purpose::cross_check);
   // Only frames every predictor can predict, so all are compared on the same frames.
   for (std::size_t i = 0; i < at.size(); ++i) {
     bool all_finite = true;

@@ -62,7 +62,7 @@ std::vector<FilledSample> fill_run(const WingContext& ctx, std::span<const std::
   if (config.only) w.weight[std::size_t(*config.only)] = 1.0;
   else w = cross_check_weights(ctx, frames.front(), frames.back());
   const FrameSpan span = run_span(ctx.capture, ctx.wing, frames.front(), frames.back(), ctx.period_frames);
-  WingPredictions p = predict_wing(ctx, span, frames);
+  WingPredictions p = predict_wing(ctx, span, frames, Purpose::fill);
   std::vector<FilledSample> out(frames.size());
   for (std::size_t i = 0; i < frames.size(); ++i) {
     std::array<Eigen::Vector3d, k_n_predictors> values;
@@ -109,14 +109,12 @@ void fill_one_wing(Capture& c, const BodyPlanes& planes, std::size_t thorax, std
 std::vector<ResidualEstimate> thorax_residual_run(const Capture& c, std::size_t thorax, std::size_t wing,
                                                   std::span<const std::size_t> frames, double period) {
   const FrameSpan span = run_span(c, wing, frames.front(), frames.back(), period);
-  const std::size_t n = span.last - span.first + 1;
-  ResidualSeries s{std::vector<bool>(n, false), std::vector<Eigen::Vector3d>(n, k_nan3)};
-  for (std::size_t i = 0; i < n; ++i) {
+  std::vector<bool> known(span.known.size());
+  for (std::size_t i = 0; i < known.size(); ++i) known[i] = span.known[i] && !c.is_missing(span.first + i, thorax);
+  const ResidualSeries s(std::move(known), [&](std::size_t i) {
     const std::size_t f = span.first + i;
-    if (!span.known[i] || c.is_missing(f, thorax)) continue;
-    s.known[i] = true;
-    s.d[i] = c.position(f, wing) - c.position(f, thorax);
-  }
+    return Eigen::Vector3d(c.position(f, wing) - c.position(f, thorax));
+  });
   std::vector<std::size_t> local(frames.size());
   for (std::size_t i = 0; i < frames.size(); ++i) local[i] = frames[i] - span.first;
   return estimate_residual(s, local, period);

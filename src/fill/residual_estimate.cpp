@@ -2,8 +2,11 @@
 
 #include <algorithm>
 #include <array>
+#include <cassert>
 #include <cmath>
 #include <iterator>
+#include <optional>
+#include <utility>
 
 #include <papilio/core/capture.hpp>
 #include <papilio/core/spline.hpp>
@@ -14,16 +17,37 @@ namespace {
 const Eigen::Vector3d k_nan3 = Eigen::Vector3d::Constant(k_nan);
 constexpr std::size_t k_none = std::size_t(-1);
 
-// Nearest known frame at or before / at or after each frame (k_none when there is none).
+// Nearest known frame at or before / at or after each wanted frame (k_none when there is none).
 struct KnownNeighbours {
   std::vector<std::size_t> prev, next;
 };
 
-KnownNeighbours known_neighbours(const std::vector<bool>& known) {
-  const std::size_t n = known.size();
+// One sweep over the wanted frames' range (ascending) and out to the known frames either side,
+// instead of the whole series.
+KnownNeighbours known_neighbours(const ResidualSeries& s, const std::vector<std::size_t>& wanted) {
+  const std::size_t n = wanted.size();
   KnownNeighbours kn{std::vector<std::size_t>(n, k_none), std::vector<std::size_t>(n, k_none)};
-  for (std::size_t f = 0, last = k_none; f < n; ++f) kn.prev[f] = last = known[f] ? f : last;
-  for (std::size_t f = n, last = k_none; f-- > 0;) kn.next[f] = last = known[f] ? f : last;
+  if (n == 0) return kn;
+  std::size_t f = wanted.front(), last = k_none;
+  for (std::size_t g = f + 1; g-- > 0;)
+    if (s.known(g)) {
+      last = g;
+      break;
+    }
+  for (std::size_t i = 0; i < n; ++i) {
+    while (f < wanted[i]) last = s.known(++f) ? f : last;
+    kn.prev[i] = last;
+  }
+  f = wanted.back(), last = k_none;
+  for (std::size_t g = f; g < s.size(); ++g)
+    if (s.known(g)) {
+      last = g;
+      break;
+    }
+  for (std::size_t i = n; i-- > 0;) {
+    while (f > wanted[i]) last = s.known(--f) ? f : last;
+    kn.next[i] = last;
+  }
   return kn;
 }
 
@@ -32,10 +56,10 @@ Eigen::Vector3d value_at(const ResidualSeries& s, double g) {
   if (!(g >= 0.0)) return k_nan3;
   const auto i = std::size_t(std::floor(g));
   const double t = g - double(i);
-  if (i >= s.known.size() || !s.known[i]) return k_nan3;
-  if (t < 1e-9) return s.d[i];
-  if (i + 1 >= s.known.size() || !s.known[i + 1]) return k_nan3;
-  return (1.0 - t) * s.d[i] + t * s.d[i + 1];
+  if (i >= s.size() || !s.known(i)) return k_nan3;
+  if (t < 1e-9) return s.d(i);
+  if (i + 1 >= s.size() || !s.known(i + 1)) return k_nan3;
+  return (1.0 - t) * s.d(i) + t * s.d(i + 1);
 }
 
 // Weighted mean of d one and two periods away (weights 1 and 1/2); NaN when none is known.
@@ -62,10 +86,10 @@ struct Interpolants {
 Interpolants build_interpolants(const ResidualSeries& s, std::size_t lo, std::size_t hi) {
   std::vector<double> x;
   std::array<std::vector<double>, 3> y;
-  for (std::size_t f = lo; f <= hi && f < s.known.size(); ++f) {
-    if (!s.known[f]) continue;
+  for (std::size_t f = lo; f <= hi && f < s.size(); ++f) {
+    if (!s.known(f)) continue;
     x.push_back(double(f));
-    for (int a = 0; a < 3; ++a) y[a].push_back(s.d[f][a]);
+    for (int a = 0; a < 3; ++a) y[a].push_back(s.d(f)[a]);
   }
   Interpolants in;
   if (x.empty()) return in;
@@ -80,24 +104,16 @@ Interpolants build_interpolants(const ResidualSeries& s, std::size_t lo, std::si
 // depends only on them and one neighbour each side (slopes, end slopes at the series' ends), so
 // the PCHIP through these knots equals the one through all known frames there, at a cost that
 // follows the gap instead of the series.
-std::pair<std::size_t, std::size_t> knot_window(const KnownNeighbours& kn, std::size_t front, std::size_t back) {
-  const std::size_t n = kn.prev.size();
+std::pair<std::size_t, std::size_t> knot_window(const ResidualSeries& s, std::size_t front, std::size_t back) {
+  const std::size_t n = s.size();
   std::size_t lo = front, hi = back;
-  for (int k = 0; k < 3; ++k) {
-    const std::size_t p = lo > 0 ? kn.prev[lo - 1] : k_none;
-    if (p == k_none) {
-      lo = 0;
-      break;
-    }
-    lo = p;
+  for (int k = 0; k < 3 && lo > 0; ++k) {
+    do --lo;
+    while (lo > 0 && !s.known(lo));  // a known frame, or 0
   }
-  for (int k = 0; k < 3; ++k) {
-    const std::size_t q = hi + 1 < n ? kn.next[hi + 1] : k_none;
-    if (q == k_none) {
-      hi = n - 1;
-      break;
-    }
-    hi = q;
+  for (int k = 0; k < 3 && hi + 1 < n; ++k) {
+    do ++hi;
+    while (hi + 1 < n && !s.known(hi));  // a known frame, or the last
   }
   return {lo, hi};
 }
@@ -118,17 +134,36 @@ std::vector<Eigen::Vector3d> interpolate(const Interpolants& in, const std::vect
   return out;
 }
 
-// The periodic estimate corrected by the edge mismatch d(edge) - periodic(edge), linear across.
+// d(edge) - periodic(edge) at a gap's edges: what the periodic estimate misses there (NaN at no
+// edge). The wanted frames of one gap share their edges, so the last pair is kept.
+class EdgeMismatch {
+ public:
+  EdgeMismatch(const ResidualSeries& s, double period) : m_s(s), m_period(period) {}
+  std::pair<Eigen::Vector3d, Eigen::Vector3d> at(std::size_t prev, std::size_t next) {
+    if (!m_valid || prev != m_prev || next != m_next)
+      m_value = {mismatch(prev), mismatch(next)}, m_prev = prev, m_next = next, m_valid = true;
+    return m_value;
+  }
+
+ private:
+  Eigen::Vector3d mismatch(std::size_t e) const {
+    if (e == k_none) return k_nan3;
+    const Eigen::Vector3d p = periodic_raw(m_s, double(e), m_period);
+    return p.allFinite() ? Eigen::Vector3d(m_s.d(e) - p) : k_nan3;
+  }
+  const ResidualSeries& m_s;
+  double m_period;
+  bool m_valid = false;
+  std::size_t m_prev = 0, m_next = 0;
+  std::pair<Eigen::Vector3d, Eigen::Vector3d> m_value;
+};
+
+// The periodic estimate corrected by the edge mismatch (a at prev, b at next), linear across.
 Eigen::Vector3d periodic_corrected(const ResidualSeries& s, std::size_t f, std::size_t prev, std::size_t next,
-                                   double period) {
+                                   double period, EdgeMismatch& edges) {
   const Eigen::Vector3d raw = periodic_raw(s, double(f), period);
   if (!raw.allFinite()) return k_nan3;
-  auto mismatch = [&](std::size_t e) {
-    if (e == k_none) return k_nan3;
-    const Eigen::Vector3d p = periodic_raw(s, double(e), period);
-    return p.allFinite() ? Eigen::Vector3d(s.d[e] - p) : k_nan3;
-  };
-  const Eigen::Vector3d a = mismatch(prev), b = mismatch(next);
+  const auto [a, b] = edges.at(prev, next);
   if (a.allFinite() && b.allFinite()) {
     const double t = double(f - prev) / double(next - prev);
     return raw + (1.0 - t) * a + t * b;
@@ -142,13 +177,13 @@ Eigen::Vector3d periodic_corrected(const ResidualSeries& s, std::size_t f, std::
 // the range's length (the range is the gap plus a wingbeat each side, for every wanted frame).
 class KnownSums {
  public:
-  explicit KnownSums(const ResidualSeries& s) : m_count(s.known.size() + 1, 0), m_sum(s.known.size() + 1), m_sq(s.known.size() + 1, 0.0) {
+  explicit KnownSums(const ResidualSeries& s) : m_count(s.size() + 1, 0), m_sum(s.size() + 1), m_sq(s.size() + 1, 0.0) {
     m_sum[0].setZero();
-    for (std::size_t f = 0; f < s.known.size(); ++f) {
-      const bool k = s.known[f];
+    for (std::size_t f = 0; f < s.size(); ++f) {
+      const bool k = s.known(f);
       m_count[f + 1] = m_count[f] + (k ? 1 : 0);
-      m_sum[f + 1] = k ? Eigen::Vector3d(m_sum[f] + s.d[f]) : m_sum[f];
-      m_sq[f + 1] = m_sq[f] + (k ? s.d[f].squaredNorm() : 0.0);
+      m_sum[f + 1] = k ? Eigen::Vector3d(m_sum[f] + s.d(f)) : m_sum[f];
+      m_sq[f + 1] = m_sq[f] + (k ? s.d(f).squaredNorm() : 0.0);
     }
   }
 
@@ -171,6 +206,14 @@ class KnownSums {
 };
 
 }  // namespace
+
+ResidualSeries::ResidualSeries(std::vector<bool> known, Value value)
+    : m_known(std::move(known)), m_value(std::move(value)), m_d(m_known.size()), m_have(m_known.size(), false) {}
+
+const Eigen::Vector3d& ResidualSeries::d(std::size_t f) const {
+  if (!m_have[f]) m_d[f] = m_value(f), m_have[f] = true;
+  return m_d[f];
+}
 
 double estimated_error_mm(const ResidualEstimate& e, double period_frames) {
   // log e = beta . features: the 68% quantile regression (pinball loss on log error) fitted on
@@ -197,31 +240,34 @@ double estimated_error_mm(const ResidualEstimate& e, double period_frames) {
 }
 
 std::vector<ResidualEstimate> estimate_residual(const ResidualSeries& series, const std::vector<std::size_t>& wanted,
-                                                double period_frames) {
-  const KnownNeighbours kn = known_neighbours(series.known);
+                                                double period_frames, LocalScale scale) {
+  assert(std::is_sorted(wanted.begin(), wanted.end()));
+  const KnownNeighbours kn = known_neighbours(series, wanted);
   Interpolants in;
   if (!wanted.empty()) {
-    const auto [lo, hi] = knot_window(kn, *std::min_element(wanted.begin(), wanted.end()),
-                                      *std::max_element(wanted.begin(), wanted.end()));
+    const auto [lo, hi] = knot_window(series, wanted.front(), wanted.back());
     in = build_interpolants(series, lo, hi);
   }
-  const KnownSums sums(series);
+  std::optional<KnownSums> sums;
+  if (scale == LocalScale::compute) sums.emplace(series);
   const bool periodic_on = std::isfinite(period_frames) && period_frames >= 4.0;
+  EdgeMismatch edges(series, period_frames);
   std::vector<ResidualEstimate> out(wanted.size());
   const std::vector<Eigen::Vector3d> interpolated = interpolate(in, wanted);
   for (std::size_t i = 0; i < wanted.size(); ++i) {
     const std::size_t f = wanted[i];
     ResidualEstimate& e = out[i];
-    const std::size_t prev = kn.prev[f], next = kn.next[f];
+    const std::size_t prev = kn.prev[i], next = kn.next[i];
     const double dp = prev == k_none ? 1e9 : double(f - prev), dn = next == k_none ? 1e9 : double(next - f);
     e.distance_frames = std::min(dp, dn);
     e.gap_frames = (prev == k_none || next == k_none) ? 1e9 : double(next - prev - 1);
     e.interpolated = interpolated[i];
-    if (periodic_on) e.periodic = periodic_corrected(series, f, prev, next, period_frames);
+    if (periodic_on) e.periodic = periodic_corrected(series, f, prev, next, period_frames, edges);
     e.has_periodic = e.periodic.allFinite();
     const double reach = std::isfinite(period_frames) ? period_frames : 50.0;
-    e.residual_scale_mm = sums.local_scale_mm((prev == k_none ? double(f) : double(prev)) - reach,
-                                         (next == k_none ? double(f) : double(next)) + reach);
+    e.residual_scale_mm = !sums ? k_nan
+                                : sums->local_scale_mm((prev == k_none ? double(f) : double(prev)) - reach,
+                                                       (next == k_none ? double(f) : double(next)) + reach);
     // Measured (docs/algorithms.md): averaging in the periodic estimate made the gap error worse
     // on the shared flights, so it only informs the error estimate through the disagreement.
     e.combined = e.interpolated;

@@ -19,78 +19,78 @@ constexpr double k_roll_blend_rad = 0.25;
 
 std::size_t span_size(const FrameSpan& s) { return s.last - s.first + 1; }
 
-// phi (rad) at the span's frames `local` (ascending offsets from s.first) from the frames with
-// thorax, other wing and known wing, unwrapped by pi, blended cubic/PCHIP across, held beyond the
-// ends; all NaN without samples.
-std::vector<double> roll_at(const WingContext& c, const FrameSpan& s, const std::vector<std::size_t>& local) {
-  std::vector<double> x, y;
-  for (std::size_t i = 0; i < span_size(s); ++i) {
-    const std::size_t f = s.first + i;
-    if (!s.known[i]) continue;
-    const double phi = c.raw_roll_rad[f];  // NaN unless thorax and other wing are measured too
-    if (std::isnan(phi)) continue;
-    // The plane is the same for phi and phi +- pi: keep phi continuous.
-    const double v = y.empty() ? phi : phi + std::round((y.back() - phi) / M_PI) * M_PI;
-    x.push_back(double(f));
-    y.push_back(v);
+// phi (rad) across a span from the frames with thorax, other wing and known wing, unwrapped by pi,
+// blended cubic/PCHIP, held beyond the ends; empty without samples.
+class RollCurve {
+ public:
+  RollCurve(const WingContext& c, const FrameSpan& s) {
+    std::vector<double> x, y;
+    for (std::size_t i = 0; i < span_size(s); ++i) {
+      const std::size_t f = s.first + i;
+      if (!s.known[i]) continue;
+      const double phi = c.raw_roll_rad[f];  // NaN unless thorax and other wing are measured too
+      if (std::isnan(phi)) continue;
+      // The plane is the same for phi and phi +- pi: keep phi continuous.
+      const double v = y.empty() ? phi : phi + std::round((y.back() - phi) / M_PI) * M_PI;
+      x.push_back(double(f));
+      y.push_back(v);
+    }
+    if (x.empty()) return;
+    m_cubic = make_cubic_spline(x, y), m_monotone = make_pchip(x, y);
+    m_first = x.front(), m_last = x.back();
   }
-  std::vector<double> phi(local.size(), k_nan);
-  if (x.empty()) return phi;
-  const PiecewiseCubic cubic = make_cubic_spline(x, y), monotone = make_pchip(x, y);
-  std::vector<double> t(phi.size()), a(phi.size()), b(phi.size());
-  for (std::size_t i = 0; i < phi.size(); ++i) t[i] = std::clamp(double(s.first + local[i]), x.front(), x.back());
-  cubic.evaluate_sorted(t, a);  // one pass over the pieces instead of a search per frame
-  monotone.evaluate_sorted(t, b);
-  for (std::size_t i = 0; i < phi.size(); ++i) {
-    const double u = (a[i] - b[i]) / k_roll_blend_rad;
+  bool empty() const { return m_cubic.empty(); }
+
+  double at(std::size_t frame) const {
+    const double t = std::clamp(double(frame), m_first, m_last);
+    const double a = m_cubic(t), b = m_monotone(t);
+    const double u = (a - b) / k_roll_blend_rad;
     const double w = std::exp(-u * u);
-    phi[i] = w * a[i] + (1.0 - w) * b[i];
+    return w * a + (1.0 - w) * b;
   }
-  return phi;
-}
 
-// Mirror of the other wing at the span's frames the predictors read: the known ones (the residual's
-// samples) and `at`. NaN elsewhere, and where the other wing is not measured or the plane is
-// undefined.
-std::vector<Eigen::Vector3d> mirror_base(const WingContext& c, const FrameSpan& s, std::span<const std::size_t> at) {
-  std::vector<std::size_t> local;
-  for (std::size_t i = 0, j = 0; i < span_size(s); ++i) {
+ private:
+  PiecewiseCubic m_cubic, m_monotone;
+  double m_first = 0, m_last = 0;
+};
+
+// The mirror of the other wing through the plane of roll phi: defined where the other wing is
+// measured, the thorax present and the reference plane defined, given a roll curve.
+struct MirrorBase {
+  const WingContext& c;
+  RollCurve roll;
+
+  bool defined(std::size_t f) const {
+    return !roll.empty() && c.has(f, WingContext::k_other_measured | WingContext::k_thorax_present | WingContext::k_plane);
+  }
+  Eigen::Vector3d at(std::size_t f) const {
+    const Eigen::Vector3d n = actual_normal(c.planes.axes[f], c.planes.n_zero[f], roll.at(f));
+    return mirror_point(c.capture.position(f, c.other), c.capture.position(f, c.thorax), n);
+  }
+};
+
+// Residual estimates of wing - base at `at`, from the span's known frames where the base is defined;
+// the base (MirrorBase or ThoraxBase) is computed only at the frames the estimate reads.
+template <class Base>
+std::vector<ResidualEstimate> residual_at(const WingContext& c, const FrameSpan& s, const Base& base,
+                                          std::span<const std::size_t> at, LocalScale scale) {
+  std::vector<bool> known(span_size(s), false);
+  for (std::size_t i = 0; i < span_size(s); ++i) known[i] = s.known[i] && base.defined(s.first + i);
+  const ResidualSeries r(std::move(known), [&](std::size_t i) {
     const std::size_t f = s.first + i;
-    while (j < at.size() && at[j] < f) ++j;
-    const bool read = s.known[i] || (j < at.size() && at[j] == f);
-    if (read && c.has(f, WingContext::k_other_measured | WingContext::k_thorax_present | WingContext::k_plane))
-      local.push_back(i);
-  }
-  const std::vector<double> phi = roll_at(c, s, local);
-  std::vector<Eigen::Vector3d> base(span_size(s), k_nan3);
-  for (std::size_t k = 0; k < local.size(); ++k) {
-    if (std::isnan(phi[k])) continue;
-    const std::size_t f = s.first + local[k];
-    const Eigen::Vector3d n = actual_normal(c.planes.axes[f], c.planes.n_zero[f], phi[k]);
-    base[local[k]] = mirror_point(c.capture.position(f, c.other), c.capture.position(f, c.thorax), n);
-  }
-  return base;
-}
-
-std::vector<Eigen::Vector3d> thorax_base(const WingContext& c, const FrameSpan& s) {
-  std::vector<Eigen::Vector3d> base(span_size(s));
-  for (std::size_t i = 0; i < base.size(); ++i) base[i] = c.capture.position(s.first + i, c.thorax);
-  return base;
-}
-
-// Residual estimates of wing - base at `at`, from the known frames where the base is finite.
-std::vector<ResidualEstimate> residual_at(const WingContext& c, const FrameSpan& s,
-                                          const std::vector<Eigen::Vector3d>& base, std::span<const std::size_t> at) {
-  ResidualSeries r{std::vector<bool>(span_size(s), false), std::vector<Eigen::Vector3d>(span_size(s), k_nan3)};
-  for (std::size_t i = 0; i < span_size(s); ++i) {
-    if (!s.known[i] || !base[i].allFinite()) continue;
-    r.known[i] = true;
-    r.d[i] = c.capture.position(s.first + i, c.wing) - base[i];
-  }
+    return Eigen::Vector3d(c.capture.position(f, c.wing) - base.at(f));
+  });
   std::vector<std::size_t> local(at.size());
   for (std::size_t i = 0; i < at.size(); ++i) local[i] = at[i] - s.first;
-  return estimate_residual(r, local, c.period_frames);
+  return estimate_residual(r, local, c.period_frames, scale);
 }
+
+// The thorax as the base: the template of the wing's neighbouring wingbeats.
+struct ThoraxBase {
+  const WingContext& c;
+  bool defined(std::size_t f) const { return c.has(f, WingContext::k_thorax_present); }
+  Eigen::Vector3d at(std::size_t f) const { return c.capture.position(f, c.thorax); }
+};
 
 // Not-a-knot spline of the wing through its known frames; NaN outside them.
 std::vector<Eigen::Vector3d> spline_at(const WingContext& c, const FrameSpan& s, std::span<const std::size_t> at) {
@@ -122,15 +122,14 @@ std::vector<Eigen::Vector3d> spline_at(const WingContext& c, const FrameSpan& s,
   return out;
 }
 
-// base + residual (`periodic` or interpolated) at `at`.
-std::vector<Eigen::Vector3d> add_residual(const FrameSpan& s, const std::vector<Eigen::Vector3d>& base,
-                                          const std::vector<ResidualEstimate>& est, std::span<const std::size_t> at,
-                                          bool periodic) {
+// base + residual (`periodic` or interpolated) at `at`; NaN where either is undefined.
+template <class Base>
+std::vector<Eigen::Vector3d> add_residual(const Base& base, const std::vector<ResidualEstimate>& est,
+                                          std::span<const std::size_t> at, bool periodic) {
   std::vector<Eigen::Vector3d> out(at.size(), k_nan3);
   for (std::size_t i = 0; i < at.size(); ++i) {
     const Eigen::Vector3d& d = periodic ? est[i].periodic : est[i].interpolated;
-    const Eigen::Vector3d& b = base[at[i] - s.first];
-    if (b.allFinite() && d.allFinite()) out[i] = b + d;
+    if (base.defined(at[i]) && d.allFinite()) out[i] = base.at(at[i]) + d;
   }
   return out;
 }
@@ -170,16 +169,19 @@ BodyPlanes body_planes(const Capture& capture, std::size_t thorax, const FillOpt
   return p;
 }
 
-WingPredictions predict_wing(const WingContext& context, const FrameSpan& span, std::span<const std::size_t> at) {
+WingPredictions predict_wing(const WingContext& context, const FrameSpan& span, std::span<const std::size_t> at,
+                             Purpose purpose) {
   WingPredictions out;
-  const std::vector<Eigen::Vector3d> mirror = mirror_base(context, span, at);
-  out.mirror = residual_at(context, span, mirror, at);
+  const MirrorBase mirror{context, RollCurve(context, span)};
+  const LocalScale scale = purpose == Purpose::fill ? LocalScale::compute : LocalScale::skip;
+  out.mirror = residual_at(context, span, mirror, at, scale);
   using enum WingPredictor;
-  out.value[std::size_t(mirror_residual)] = add_residual(span, mirror, out.mirror, at, false);
-  out.value[std::size_t(mirror_periodic)] = add_residual(span, mirror, out.mirror, at, true);
+  out.value[std::size_t(mirror_residual)] = add_residual(mirror, out.mirror, at, false);
+  out.value[std::size_t(mirror_periodic)] = add_residual(mirror, out.mirror, at, true);
   out.value[std::size_t(spline)] = spline_at(context, span, at);
-  const std::vector<Eigen::Vector3d> thorax = thorax_base(context, span);
-  out.value[std::size_t(template_beat)] = add_residual(span, thorax, residual_at(context, span, thorax, at), at, true);
+  const ThoraxBase thorax{context};
+  out.value[std::size_t(template_beat)] =
+      add_residual(thorax, residual_at(context, span, thorax, at, LocalScale::skip), at, true);
   return out;
 }
 

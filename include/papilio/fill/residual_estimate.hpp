@@ -10,6 +10,7 @@
 // `combined` is the interpolation; the periodic estimate is one of the predictors the cross-check
 // weighs (wing_predictors.hpp) and feeds the error estimate through its disagreement with it.
 #include <cstddef>
+#include <functional>
 #include <limits>
 #include <vector>
 
@@ -29,18 +30,37 @@ struct ResidualEstimate {
   bool from_mirror = false;      // the base is the mirrored other wing (else the spline of this wing)
 };
 
-// Residual known at frames with `known[f]`, value `d[f]` (ignored elsewhere).
-struct ResidualSeries {
-  std::vector<bool> known;
-  std::vector<Eigen::Vector3d> d;
+// A residual d(f) known at the frames with known[f]. Its value at a known frame comes from
+// `value(f)`, asked only when an estimate reads it and at most once per frame: the estimators read
+// a few wingbeats around the wanted frames, and the local scale (when asked for) every known frame.
+// The value must be finite at every known frame.
+class ResidualSeries {
+ public:
+  using Value = std::function<Eigen::Vector3d(std::size_t)>;
+  ResidualSeries(std::vector<bool> known, Value value);
+
+  std::size_t size() const { return m_known.size(); }
+  bool known(std::size_t f) const { return m_known[f]; }
+  // d at a known frame f (mm).
+  const Eigen::Vector3d& d(std::size_t f) const;
+
+ private:
+  std::vector<bool> m_known;
+  Value m_value;
+  mutable std::vector<Eigen::Vector3d> m_d;  // memo, valid where m_have
+  mutable std::vector<bool> m_have;
 };
+
+// Whether estimate_residual computes ResidualEstimate::residual_scale_mm, which reads the residual
+// at every known frame; only the error model needs it (NaN when skipped).
+enum class LocalScale : bool { skip, compute };
 
 // Estimates d at each frame of `wanted` (ascending frame indices, none known). `period_frames`
 // is the wingbeat in frames (NaN or < 4 disables the periodic estimator). Frames beyond the known
 // range get the nearest known value (interpolation) and a one-sided edge correction (periodic).
 // A series with no known frame gives NaN estimates.
 std::vector<ResidualEstimate> estimate_residual(const ResidualSeries& series, const std::vector<std::size_t>& wanted,
-                                                double period_frames);
+                                                double period_frames, LocalScale scale = LocalScale::compute);
 
 // The calibrated error estimate (mm) of a filled sample: about 68% of filled samples with
 // estimate e have a true error below e on the benchmark. Grows with the distance to the nearest

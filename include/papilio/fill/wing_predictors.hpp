@@ -71,12 +71,15 @@ struct FrameSpan {
 };
 
 // Every predictor at the frames `at` (ascending, inside the span, none known): value[p][i] for predictor p at
-// at[i]; `mirror` holds the mirror residual's estimates at at[i] for the error model.
+// at[i]; `mirror` holds the mirror residual's estimates at at[i] for the error model, whose local
+// scale (which reads the whole span) is computed only for Purpose::fill (NaN for cross_check).
 struct WingPredictions {
   std::array<std::vector<Eigen::Vector3d>, k_n_predictors> value;
   std::vector<ResidualEstimate> mirror;
 };
-WingPredictions predict_wing(const WingContext& context, const FrameSpan& span, std::span<const std::size_t> at);
+enum class Purpose : bool { cross_check, fill };
+WingPredictions predict_wing(const WingContext& context, const FrameSpan& span, std::span<const std::size_t> at,
+                             Purpose purpose);
 
 // A measured sample of a marker (finite and FillMethod::measured).
 bool is_measured_sample(const Capture& capture, std::size_t frame, std::size_t marker);
