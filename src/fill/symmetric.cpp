@@ -65,11 +65,19 @@ std::size_t mirror_wing(Capture& c, std::size_t thorax, std::size_t from, std::s
   return filled;
 }
 
-// Frames of `wing` that were missing while the other wing was measured but could not be mirrored.
-std::size_t count_unmirrored(const Capture& before, const Capture& after, std::size_t wing, std::size_t other) {
+// Frames where `wing` is missing while `other` is not: those mirroring should fill. Kept instead of a
+// copy of the capture (which doubled --method paper's peak memory).
+std::vector<std::size_t> one_wing_frames(const Capture& c, std::size_t wing, std::size_t other) {
+  std::vector<std::size_t> frames;
+  for (std::size_t f = 0; f < c.n_frames(); ++f)
+    if (c.is_missing(f, wing) && !c.is_missing(f, other)) frames.push_back(f);
+  return frames;
+}
+
+// How many of `frames` are still missing in `wing`: the one-wing frames that could not be mirrored.
+std::size_t count_unmirrored(const Capture& after, const std::vector<std::size_t>& frames, std::size_t wing) {
   std::size_t n = 0;
-  for (std::size_t f = 0; f < before.n_frames(); ++f)
-    n += before.is_missing(f, wing) && !before.is_missing(f, other) && after.is_missing(f, wing) ? 1 : 0;
+  for (const std::size_t f : frames) n += after.is_missing(f, wing) ? 1 : 0;
   return n;
 }
 
@@ -128,7 +136,8 @@ Expected<FillReport> paper_fill(Capture& capture, const FillOptions& options) {
   PAPILIO_TRY(const WingSet ws, require_wing_set(capture));
   PAPILIO_CHECK(check_no_empty_wing_markers(capture));
   FillReport report;
-  const Capture before = capture;
+  const std::vector<std::size_t> one_wing_left = one_wing_frames(capture, ws.left, ws.right);
+  const std::vector<std::size_t> one_wing_right = one_wing_frames(capture, ws.right, ws.left);
   spline_fill_marker(capture, ws.thorax, options.extrapolate);
   const std::vector<Eigen::Vector3d> axes = body_axes(capture, ws.thorax, options.step_m);
   const RollSamples roll = measure_roll(capture, ws, axes, options.plane_height_mm);
@@ -139,8 +148,8 @@ Expected<FillReport> paper_fill(Capture& capture, const FillOptions& options) {
   mirror_wing(capture, ws.thorax, ws.right, ws.left, axes, phi, options.plane_height_mm);
   mirror_wing(capture, ws.thorax, ws.left, ws.right, axes, phi, options.plane_height_mm);
   for (std::size_t wing : {ws.left, ws.right}) {
-    const std::size_t other = wing == ws.left ? ws.right : ws.left;
-    if (const std::size_t n = count_unmirrored(before, capture, wing, other); n > 0 && !roll.frames.empty())
+    const std::vector<std::size_t>& frames = wing == ws.left ? one_wing_left : one_wing_right;
+    if (const std::size_t n = count_unmirrored(capture, frames, wing); n > 0 && !roll.frames.empty())
       report.notes.push_back(fmt::format("marker '{}': {} one-wing frames could not be mirrored (no thorax or "
                                          "body axis there)", capture.marker(wing).name, n));
   }
