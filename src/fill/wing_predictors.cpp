@@ -92,32 +92,40 @@ struct ThoraxBase {
   Eigen::Vector3d at(std::size_t f) const { return c.capture.position(f, c.thorax); }
 };
 
-// Not-a-knot spline of the wing through its known frames; NaN outside them.
+// Not-a-knot spline of the wing through its known frames; NaN outside them. Only 32 knots each side
+// of the queried frames: a knot's influence on a cubic spline decays by ~0.27 per knot, so farther
+// ones change nothing but the cost (as core's fill_gaps).
 std::vector<Eigen::Vector3d> spline_at(const WingContext& c, const FrameSpan& s, std::span<const std::size_t> at) {
+  std::vector<Eigen::Vector3d> out(at.size(), k_nan3);
+  const std::size_t n = span_size(s);
+  std::size_t first_known = 0, last_known = n;  // the span's first and last known frames (offsets)
+  while (first_known < n && !s.known[first_known]) ++first_known;
+  while (last_known > first_known && !s.known[last_known - 1]) --last_known;
+  if (first_known == n || last_known - 1 == first_known) return out;  // fewer than two knots
+  --last_known;
+  constexpr std::size_t k_window_knots = 32;
+  std::size_t lo = at.front() - s.first, hi = at.back() - s.first;
+  for (std::size_t k = 0; k < k_window_knots && lo > first_known; ++k)
+    do --lo;
+    while (!s.known[lo]);
+  for (std::size_t k = 0; k < k_window_knots && hi < last_known; ++k)
+    do ++hi;
+    while (!s.known[hi]);
   std::vector<double> x;
   std::array<std::vector<double>, 3> y;
-  for (std::size_t i = 0; i < span_size(s); ++i) {
+  for (std::size_t i = std::max(lo, first_known); i <= std::min(hi, last_known); ++i) {
     if (!s.known[i]) continue;
     const Eigen::Vector3d p = c.capture.position(s.first + i, c.wing);
     x.push_back(double(s.first + i));
     for (int a = 0; a < 3; ++a) y[a].push_back(p[a]);
   }
-  std::vector<Eigen::Vector3d> out(at.size(), k_nan3);
-  if (x.size() < 2) return out;
   std::vector<double> t(at.size()), v(at.size());
   for (std::size_t i = 0; i < at.size(); ++i) t[i] = double(at[i]);
-  // Only 32 knots each side of the queried frames: a knot's influence on a cubic spline decays by
-  // ~0.27 per knot, so farther ones change nothing but the cost (as core's fill_gaps).
-  constexpr std::size_t k_window_knots = 32;
-  const std::size_t below = std::size_t(std::lower_bound(x.begin(), x.end(), t.front()) - x.begin());
-  const std::size_t above = std::size_t(std::upper_bound(x.begin(), x.end(), t.back()) - x.begin());
-  const std::size_t first = below > k_window_knots ? below - k_window_knots : 0;
-  const std::size_t last = std::min(x.size(), above + k_window_knots);
-  const std::span<const double> xs(x.data() + first, last - first);
+  const double x_first = double(s.first + first_known), x_last = double(s.first + last_known);
   for (int a = 0; a < 3; ++a) {
-    make_cubic_spline(xs, std::span<const double>(y[a].data() + first, last - first)).evaluate_sorted(t, v);
+    make_cubic_spline(x, y[a]).evaluate_sorted(t, v);
     for (std::size_t i = 0; i < at.size(); ++i)
-      if (t[i] > x.front() && t[i] < x.back()) out[i][a] = v[i];
+      if (t[i] > x_first && t[i] < x_last) out[i][a] = v[i];
   }
   return out;
 }
