@@ -1,10 +1,13 @@
 #include "io/detail/block_writer.hpp"
 
 #include <algorithm>
+#include <array>
+#include <exception>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <string>
 #include <thread>
 #include <vector>
 
@@ -18,21 +21,36 @@ Status write_blocks(std::size_t n_frames, std::size_t frames_per_block, const Fo
   const std::size_t n_blocks = (n_frames + frames_per_block - 1) / frames_per_block;
   const std::size_t n_threads =
       std::clamp<std::size_t>(std::thread::hardware_concurrency(), 1, std::min<std::size_t>(8, std::max<std::size_t>(n_blocks, 1)));
-  std::vector<std::string> buffers(n_threads);
-  for (std::size_t round = 0; round < n_blocks; round += n_threads) {
+  // Two sets of buffers: while one round's blocks go to the sink (on `writer`), the next round is
+  // formatted into the other set. The sink is still called once at a time, in frame order.
+  std::array<std::vector<std::string>, 2> sets{std::vector<std::string>(n_threads), std::vector<std::string>(n_threads)};
+  Status written;
+  std::jthread writer;
+  for (std::size_t round = 0, r = 0; round < n_blocks; round += n_threads, ++r) {
+    std::vector<std::string>& buffers = sets[r % 2];
     const std::size_t count = std::min(n_threads, n_blocks - round);
     auto run = [&](std::size_t i) {
       const std::size_t first = (round + i) * frames_per_block;
       buffers[i].clear();
       format(first, std::min(n_frames, first + frames_per_block), buffers[i]);
     };
-    std::vector<std::jthread> workers;
-    for (std::size_t i = 1; i < count; ++i) workers.emplace_back(run, i);
-    run(0);
-    workers.clear();  // joins
-    for (std::size_t i = 0; i < count; ++i) PAPILIO_CHECK(sink(buffers[i]));
+    {
+      std::vector<std::jthread> workers;
+      for (std::size_t i = 1; i < count; ++i) workers.emplace_back(run, i);
+      run(0);
+    }  // joins the formatters
+    if (writer.joinable()) writer.join();
+    PAPILIO_CHECK(written);
+    writer = std::jthread([&sink, &written, &buffers, count] {
+      try {
+        for (std::size_t i = 0; i < count && written; ++i) written = sink(buffers[i]);
+      } catch (const std::exception& e) {  // an exception must not cross the thread's boundary
+        written = io_error(std::string("writing: ") + e.what());
+      }
+    });
   }
-  return {};
+  if (writer.joinable()) writer.join();
+  return written;
 }
 
 namespace {

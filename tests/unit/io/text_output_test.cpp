@@ -4,6 +4,7 @@
 #include <charconv>
 #include <cmath>
 #include <limits>
+#include <new>
 #include <random>
 #include <string>
 
@@ -80,6 +81,22 @@ TEST(TextOutput, ASinkFailureStopsTheWriting) {
   ASSERT_FALSE(status);
   EXPECT_EQ(status.error().message, "disk full");
   EXPECT_EQ(calls, 3);
+}
+
+// The sink runs on a writer thread while the next blocks are formatted: an exception from it (an
+// in-memory sink out of memory) must come back as an error, not terminate the process.
+TEST(TextOutput, ASinkExceptionBecomesAnError) {
+  int calls = 0;
+  const Status status = write_blocks(
+      10000, 10, [](std::size_t, std::size_t, std::string& block) { block = "x"; },
+      [&calls](std::string_view) -> Status {
+        if (++calls == 5) throw std::bad_alloc();
+        return {};
+      });
+  ASSERT_FALSE(status);
+  EXPECT_EQ(status.error().code, ErrorCode::io);
+  EXPECT_NE(status.error().message.find("writing"), std::string::npos);
+  EXPECT_EQ(calls, 5);
 }
 
 }  // namespace
