@@ -1,6 +1,7 @@
 #include <papilio/core/spline.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cassert>
 #include <cmath>
 
@@ -36,35 +37,28 @@ void steps_and_slopes(std::span<const double> x, std::span<const double> y, doub
   for (std::size_t i = 0; i + 1 < x.size(); ++i) delta[i] = (y[i + 1] - y[i]) / h[i];
 }
 
-// Solves a tridiagonal system of n rows in place (Thomas algorithm); lower[0] and upper[n-1] are
-// unused. The spline systems are diagonally dominant, so no pivoting is needed.
-void solve_tridiagonal(std::size_t n, double* lower, double* diag, const double* upper, double* rhs) {
-  for (std::size_t i = 1; i < n; ++i) {
-    const double w = lower[i] / diag[i - 1];
-    diag[i] -= w * upper[i - 1];
-    rhs[i] -= w * rhs[i - 1];
-  }
-  rhs[n - 1] /= diag[n - 1];
-  for (std::size_t i = n - 1; i-- > 0;) rhs[i] = (rhs[i] - upper[i] * rhs[i + 1]) / diag[i];
-}
-
-// Second derivatives m[0..n) at the knots of the interpolating cubic spline (n >= 3 knots), from
-// h and delta (n - 1 each); `work` holds 4 (n - 2) doubles.
-void second_derivatives(std::size_t n, const double* h, const double* delta, SplineEnd end, double* m,
-                        double* work) {
-  std::fill(m, m + n, 0.0);
+// Second derivatives at the knots of the interpolating cubic splines through x (n >= 3 knots) of
+// several series at once: m[s][0..n) from delta[s] (n - 1 each) and the shared steps h. The
+// tridiagonal system depends on h alone, so its elimination (Thomas algorithm: diagonally dominant,
+// no pivoting) is done once and applied to every series' right-hand side; each series gets the
+// same operations, in the same order, as if it were solved alone. `work` holds 3 (n - 2) doubles.
+void second_derivatives(std::size_t n, const double* h, std::span<const double* const> delta, SplineEnd end,
+                        std::span<double* const> m, double* work) {
+  const std::size_t n_series = m.size();
+  for (double* ms : m) std::fill(ms, ms + n, 0.0);
   if (n == 3 && end == SplineEnd::not_a_knot) {  // both conditions at the middle knot: one parabola
-    std::fill(m, m + n, 2.0 * (delta[1] - delta[0]) / (h[0] + h[1]));
+    for (std::size_t s = 0; s < n_series; ++s)
+      std::fill(m[s], m[s] + n, 2.0 * (delta[s][1] - delta[s][0]) / (h[0] + h[1]));
     return;
   }
-  const std::size_t k = n - 2;  // unknowns M[1..n-2]
-  double *lower = work, *diag = work + k, *upper = work + 2 * k, *rhs = work + 3 * k;
+  const std::size_t k = n - 2;  // unknowns M[1..n-2]; each series' right-hand side is m[s] + 1
+  double *lower = work, *diag = work + k, *upper = work + 2 * k;
   for (std::size_t r = 0; r < k; ++r) {
     const std::size_t i = r + 1;
     lower[r] = h[i - 1];
     diag[r] = 2.0 * (h[i - 1] + h[i]);
     upper[r] = h[i];
-    rhs[r] = 6.0 * (delta[i] - delta[i - 1]);
+    for (std::size_t s = 0; s < n_series; ++s) m[s][i] = 6.0 * (delta[s][i] - delta[s][i - 1]);
   }
   if (end == SplineEnd::not_a_knot) {
     // Eliminate M[0] = ((h0 + h1) M[1] - h0 M[2]) / h1 and the mirror image at the other end.
@@ -75,12 +69,20 @@ void second_derivatives(std::size_t n, const double* h, const double* delta, Spl
     diag[k - 1] = (ha + hb) * (ha + 2.0 * hb) / hb;
     lower[k - 1] = (hb * hb - ha * ha) / hb;
   }
-  solve_tridiagonal(k, lower, diag, upper, rhs);
-  std::copy(rhs, rhs + k, m + 1);
+  for (std::size_t i = 1; i < k; ++i) {
+    const double w = lower[i] / diag[i - 1];
+    diag[i] -= w * upper[i - 1];
+    for (std::size_t s = 0; s < n_series; ++s) m[s][i + 1] -= w * m[s][i];
+  }
+  for (std::size_t s = 0; s < n_series; ++s) m[s][k] /= diag[k - 1];
+  for (std::size_t i = k - 1; i-- > 0;)
+    for (std::size_t s = 0; s < n_series; ++s) m[s][i + 1] = (m[s][i + 1] - upper[i] * m[s][i + 2]) / diag[i];
   if (end == SplineEnd::not_a_knot) {
-    m[0] = ((h[0] + h[1]) * m[1] - h[0] * m[2]) / h[1];
     const double ha = h[n - 2], hb = h[n - 3];
-    m[n - 1] = ((ha + hb) * m[n - 2] - ha * m[n - 3]) / hb;
+    for (double* ms : m) {
+      ms[0] = ((h[0] + h[1]) * ms[1] - h[0] * ms[2]) / h[1];
+      ms[n - 1] = ((ha + hb) * ms[n - 2] - ha * ms[n - 3]) / hb;
+    }
   }
 }
 
@@ -148,29 +150,68 @@ void PiecewiseCubic::evaluate_sorted(std::span<const double> t, std::span<double
   }
 }
 
+void PiecewiseCubic::build_cubic(std::span<const double> x, std::span<const std::span<const double>> ys,
+                                 SplineEnd end, PiecewiseCubic* out) {
+  const std::size_t n = x.size(), n_series = ys.size();
+  assert(n_series <= k_shared_series);
+  for (std::size_t s = 0; s < n_series; ++s) {
+    assert(ys[s].size() == n);
+    out[s] = n == 0 ? PiecewiseCubic() : PiecewiseCubic(x);
+  }
+  if (n == 0) return;
+  if (n == 1) {
+    for (std::size_t s = 0; s < n_series; ++s) {
+      out[s].coefficients(0)[0] = ys[s][0];
+      out[s].coefficients(1)[0] = out[s].coefficients(2)[0] = out[s].coefficients(3)[0] = 0.0;
+    }
+    return;
+  }
+  const std::size_t rows = n >= 3 ? n - 2 : 0;
+  Scratch work((n - 1) + 3 * rows + n_series * (2 * n - 1));
+  double* h = work.data();
+  double* solve = h + (n - 1);
+  double* per_series = solve + 3 * rows;  // each series: delta (n - 1), then m (n)
+  std::array<const double*, k_shared_series> delta{};
+  std::array<double*, k_shared_series> m{};
+  for (std::size_t i = 0; i + 1 < n; ++i) h[i] = x[i + 1] - x[i];
+  for (std::size_t s = 0; s < n_series; ++s) {
+    double* d = per_series + s * (2 * n - 1);
+    for (std::size_t i = 0; i + 1 < n; ++i) d[i] = (ys[s][i + 1] - ys[s][i]) / h[i];
+    delta[s] = d;
+    m[s] = d + (n - 1);
+  }
+  if (n == 2)
+    for (std::size_t s = 0; s < n_series; ++s) std::fill(m[s], m[s] + 2, 0.0);
+  else
+    second_derivatives(n, h, std::span(delta.data(), n_series), end, std::span(m.data(), n_series), solve);
+  for (std::size_t s = 0; s < n_series; ++s) {
+    double *a = out[s].coefficients(0), *b = out[s].coefficients(1), *c = out[s].coefficients(2),
+           *d = out[s].coefficients(3);
+    const double* ms = m[s];
+    std::copy(ys[s].begin(), ys[s].end() - 1, a);
+    for (std::size_t i = 0; i + 1 < n; ++i) {
+      b[i] = delta[s][i] - h[i] * (2.0 * ms[i] + ms[i + 1]) / 6.0;
+      c[i] = ms[i] / 2.0;
+      d[i] = (ms[i + 1] - ms[i]) / (6.0 * h[i]);
+    }
+  }
+}
+
 PiecewiseCubic make_cubic_spline(std::span<const double> x, std::span<const double> y, SplineEnd end) {
   assert(x.size() == y.size());
-  const std::size_t n = x.size();
-  if (n == 0) return PiecewiseCubic();
-  PiecewiseCubic s(x);
-  double *a = s.coefficients(0), *b = s.coefficients(1), *c = s.coefficients(2), *d = s.coefficients(3);
-  if (n == 1) {
-    a[0] = y[0];
-    b[0] = c[0] = d[0] = 0.0;
-    return s;
-  }
-  Scratch work(2 * (n - 1) + n + 4 * n);
-  double *h = work.data(), *delta = h + (n - 1), *m = delta + (n - 1), *solve = m + n;
-  steps_and_slopes(x, y, h, delta);
-  if (n == 2) std::fill(m, m + 2, 0.0);
-  else second_derivatives(n, h, delta, end, m, solve);
-  std::copy(y.begin(), y.end() - 1, a);
-  for (std::size_t i = 0; i + 1 < n; ++i) {
-    b[i] = delta[i] - h[i] * (2.0 * m[i] + m[i + 1]) / 6.0;
-    c[i] = m[i] / 2.0;
-    d[i] = (m[i + 1] - m[i]) / (6.0 * h[i]);
-  }
+  PiecewiseCubic s;
+  PiecewiseCubic::build_cubic(x, std::span(&y, 1), end, &s);
   return s;
+}
+
+std::vector<PiecewiseCubic> make_cubic_splines(std::span<const double> x,
+                                               std::span<const std::span<const double>> ys, SplineEnd end) {
+  std::vector<PiecewiseCubic> out(ys.size());
+  for (std::size_t s = 0; s < ys.size(); s += PiecewiseCubic::k_shared_series) {
+    const std::size_t count = std::min(PiecewiseCubic::k_shared_series, ys.size() - s);
+    PiecewiseCubic::build_cubic(x, ys.subspan(s, count), end, out.data() + s);
+  }
+  return out;
 }
 
 PiecewiseCubic make_pchip(std::span<const double> x, std::span<const double> y) {

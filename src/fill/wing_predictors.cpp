@@ -122,8 +122,10 @@ std::vector<Eigen::Vector3d> spline_at(const WingContext& c, const FrameSpan& s,
   std::vector<double> t(at.size()), v(at.size());
   for (std::size_t i = 0; i < at.size(); ++i) t[i] = double(at[i]);
   const double x_first = double(s.first + first_known), x_last = double(s.first + last_known);
+  const std::array<std::span<const double>, 3> ys{y[0], y[1], y[2]};
+  const std::vector<PiecewiseCubic> splines = make_cubic_splines(x, ys);  // one elimination, three axes
   for (int a = 0; a < 3; ++a) {
-    make_cubic_spline(x, y[a]).evaluate_sorted(t, v);
+    splines[std::size_t(a)].evaluate_sorted(t, v);
     for (std::size_t i = 0; i < at.size(); ++i)
       if (t[i] > x_first && t[i] < x_last) out[i][a] = v[i];
   }

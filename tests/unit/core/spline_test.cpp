@@ -1,8 +1,11 @@
 #include <papilio/core/spline.hpp>
 
 #include <algorithm>
+#include <bit>
+#include <cstdint>
 #include <cmath>
 #include <random>
+#include <span>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -63,6 +66,33 @@ TEST(Spline, EvaluateSortedMatchesPointwise) {
   std::vector<double> out(t.size());
   s.evaluate_sorted(t, out);
   for (std::size_t i = 0; i < t.size(); ++i) EXPECT_DOUBLE_EQ(out[i], s(t[i]));
+}
+
+// make_cubic_splines solves several series through one elimination: each result must be bit for bit
+// the single spline, for every knot count (the 1-3 knot special cases included), both end
+// conditions, and more series than one batch holds.
+TEST(Spline, SharedKnotsGiveBitIdenticalSplines) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> step(0.5, 3.0), value(-100.0, 100.0);
+  for (const SplineEnd end : {SplineEnd::not_a_knot, SplineEnd::natural})
+    for (std::size_t n = 0; n <= 40; ++n)
+      for (std::size_t n_series : {1u, 3u, 9u}) {
+        std::vector<double> x(n);
+        for (std::size_t i = 0; i < n; ++i) x[i] = (i ? x[i - 1] : 0.0) + step(rng);
+        std::vector<std::vector<double>> y(n_series, std::vector<double>(n));
+        for (auto& series : y) std::generate(series.begin(), series.end(), [&] { return value(rng); });
+        const std::vector<std::span<const double>> ys(y.begin(), y.end());
+        const std::vector<PiecewiseCubic> shared = make_cubic_splines(x, ys, end);
+        ASSERT_EQ(shared.size(), n_series);
+        for (std::size_t s = 0; s < n_series; ++s) {
+          const PiecewiseCubic alone = make_cubic_spline(x, y[s], end);
+          ASSERT_EQ(shared[s].empty(), alone.empty());
+          if (alone.empty()) continue;
+          for (double t = x.front() - 1.0; t <= x.back() + 1.0; t += 0.37)
+            ASSERT_EQ(std::bit_cast<std::uint64_t>(shared[s](t)), std::bit_cast<std::uint64_t>(alone(t)))
+                << "n " << n << " series " << s << " t " << t;
+        }
+      }
 }
 
 TEST(Pchip, IsMonotoneOnMonotoneDataAndInterpolates) {
