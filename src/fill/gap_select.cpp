@@ -40,6 +40,8 @@ void score_window(const WingContext& c, std::size_t g_first, std::size_t g_last,
   span.first = std::size_t(std::max(0L, std::min(w_first, long(g_first)) - reach));
   span.last = std::size_t(std::min(n - 1, std::max(w_last, long(g_last)) + reach));
   std::vector<std::size_t> at;
+  at.reserve(std::size_t(w_last - w_first + 1));
+  span.known.reserve(span.last - span.first + 1);
   for (std::size_t f = span.first; f <= span.last; ++f) {
     const bool hidden = long(f) >= w_first && long(f) <= w_last;
     const bool measured = c.has(f, WingContext::k_wing_measured);

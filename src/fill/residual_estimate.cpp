@@ -86,6 +86,9 @@ struct Interpolants {
 Interpolants build_interpolants(const ResidualSeries& s, std::size_t lo, std::size_t hi) {
   std::vector<double> x;
   std::array<std::vector<double>, 3> y;
+  const std::size_t most = std::min(hi + 1, s.size()) - std::min(lo, s.size());
+  x.reserve(most);
+  for (auto& axis : y) axis.reserve(most);
   for (std::size_t f = lo; f <= hi && f < s.size(); ++f) {
     if (!s.known(f)) continue;
     x.push_back(double(f));

@@ -25,6 +25,7 @@ class RollCurve {
  public:
   RollCurve(const WingContext& c, const FrameSpan& s) {
     std::vector<double> x, y;
+    x.reserve(span_size(s)), y.reserve(span_size(s));  // one allocation each, not a growth series
     for (std::size_t i = 0; i < span_size(s); ++i) {
       const std::size_t f = s.first + i;
       if (!s.known[i]) continue;
@@ -76,9 +77,15 @@ std::vector<ResidualEstimate> residual_at(const WingContext& c, const FrameSpan&
                                           std::span<const std::size_t> at, LocalScale scale) {
   std::vector<bool> known(span_size(s), false);
   for (std::size_t i = 0; i < span_size(s); ++i) known[i] = s.known[i] && base.defined(s.first + i);
-  const ResidualSeries r(std::move(known), [&](std::size_t i) {
-    const std::size_t f = s.first + i;
-    return Eigen::Vector3d(c.capture.position(f, c.wing) - base.at(f));
+  // One pointer captured, so std::function keeps the callable inline instead of allocating it.
+  const struct {
+    const WingContext& c;
+    const FrameSpan& s;
+    const Base& base;
+  } from{c, s, base};
+  const ResidualSeries r(std::move(known), [p = &from](std::size_t i) {
+    const std::size_t f = p->s.first + i;
+    return Eigen::Vector3d(p->c.capture.position(f, p->c.wing) - p->base.at(f));
   });
   std::vector<std::size_t> local(at.size());
   for (std::size_t i = 0; i < at.size(); ++i) local[i] = at[i] - s.first;
@@ -113,6 +120,9 @@ std::vector<Eigen::Vector3d> spline_at(const WingContext& c, const FrameSpan& s,
     while (!s.known[hi]);
   std::vector<double> x;
   std::array<std::vector<double>, 3> y;
+  const std::size_t most = std::min(hi, last_known) + 1 - std::max(lo, first_known);
+  x.reserve(most);
+  for (auto& axis : y) axis.reserve(most);
   for (std::size_t i = std::max(lo, first_known); i <= std::min(hi, last_known); ++i) {
     if (!s.known[i]) continue;
     const Eigen::Vector3d p = c.capture.position(s.first + i, c.wing);
