@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <string>
 
 #include <gtest/gtest.h>
 
@@ -102,6 +103,25 @@ TEST(Symmetric, BothWingsMissingAreFilledBySpline) {
   }
   EXPECT_EQ(gappy.fill(32, k_thorax), FillMethod::spline);
   EXPECT_NEAR((gappy.position(32, k_thorax) - truth.position(32, k_thorax)).norm(), 0.0, 0.01);
+}
+
+// One-wing frames without a thorax cannot be mirrored: the report counts exactly those, per wing,
+// and the frames the mirror did fill are not counted.
+TEST(Symmetric, ReportsTheOneWingFramesItCouldNotMirror) {
+  Capture gappy = mirrored_flight();
+  cut(gappy, k_thorax, 0, 10);  // leading: not extrapolated, so no body axis there
+  cut(gappy, k_left, 2, 6);     // 6 one-wing frames inside the thorax gap
+  cut(gappy, k_left, 150, 12);  // mirrorable
+  cut(gappy, k_right, 8, 2);    // 2 one-wing frames of the right wing, still without thorax
+  const auto report = paper_fill(gappy, FillOptions{});
+  ASSERT_TRUE(report);
+  const std::string left = "marker '" + gappy.marker(k_left).name + "': 6 one-wing frames could not be mirrored";
+  const std::string right = "marker '" + gappy.marker(k_right).name + "': 2 one-wing frames could not be mirrored";
+  std::size_t found = 0;
+  for (const std::string& note : report->notes)
+    found += note.starts_with(left) || note.starts_with(right) ? 1 : 0;
+  EXPECT_EQ(found, 2u) << ::testing::PrintToString(report->notes);
+  EXPECT_EQ(gappy.fill(155, k_left), FillMethod::symmetry);
 }
 
 }  // namespace
