@@ -31,10 +31,14 @@ class Scratch {
   double* m_data = nullptr;
 };
 
-// h[i] = x[i+1] - x[i] and delta[i] = (y[i+1] - y[i]) / h[i], into h and delta (x.size() - 1 each).
-void steps_and_slopes(std::span<const double> x, std::span<const double> y, double* h, double* delta) {
+// h[i] = x[i+1] - x[i] (x.size() - 1 of them).
+void steps(std::span<const double> x, double* h) {
   for (std::size_t i = 0; i + 1 < x.size(); ++i) h[i] = x[i + 1] - x[i];
-  for (std::size_t i = 0; i + 1 < x.size(); ++i) delta[i] = (y[i + 1] - y[i]) / h[i];
+}
+
+// delta[i] = (y[i+1] - y[i]) / h[i] (y.size() - 1 of them), from the steps of steps().
+void slopes(std::span<const double> y, const double* h, double* delta) {
+  for (std::size_t i = 0; i + 1 < y.size(); ++i) delta[i] = (y[i + 1] - y[i]) / h[i];
 }
 
 // Second derivatives at the knots of the interpolating cubic splines through x (n >= 3 knots) of
@@ -173,10 +177,10 @@ void PiecewiseCubic::build_cubic(std::span<const double> x, std::span<const std:
   double* per_series = solve + 3 * rows;  // each series: delta (n - 1), then m (n)
   std::array<const double*, k_shared_series> delta{};
   std::array<double*, k_shared_series> m{};
-  for (std::size_t i = 0; i + 1 < n; ++i) h[i] = x[i + 1] - x[i];
+  steps(x, h);
   for (std::size_t s = 0; s < n_series; ++s) {
     double* d = per_series + s * (2 * n - 1);
-    for (std::size_t i = 0; i + 1 < n; ++i) d[i] = (ys[s][i + 1] - ys[s][i]) / h[i];
+    slopes(ys[s], h, d);
     delta[s] = d;
     m[s] = d + (n - 1);
   }
@@ -222,7 +226,8 @@ PiecewiseCubic make_pchip(std::span<const double> x, std::span<const double> y) 
   double *a = s.coefficients(0), *b = s.coefficients(1), *c = s.coefficients(2), *d = s.coefficients(3);
   Scratch work(2 * (n - 1) + n);
   double *h = work.data(), *delta = h + (n - 1), *slope = delta + (n - 1);
-  steps_and_slopes(x, y, h, delta);
+  steps(x, h);
+  slopes(y, h, delta);
   pchip_slopes(n, h, delta, slope);
   std::copy(y.begin(), y.end() - 1, a);
   std::copy(slope, slope + n - 1, b);

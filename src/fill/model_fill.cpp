@@ -101,25 +101,17 @@ void fill_one_wing(Capture& c, const BodyPlanes& planes, std::size_t thorax, std
         c.set_position(wanted[runs[r].first + i], wing, filled[r][i].position, FillMethod::model, filled[r][i].error_mm);
 }
 
-// What is still missing of `wing` (both wings missing, or no mirror there): the spline through
-// its known samples (measured on the benchmark: better than thorax + residual over both-wing gaps),
-// with the error estimate of thorax + residual compared with it. Frames beyond the wing's known
-// range only with `extrapolate`.
 // The residual estimates (wing - thorax) of the run frames[0..], from the span around it.
 std::vector<ResidualEstimate> thorax_residual_run(const Capture& c, std::size_t thorax, std::size_t wing,
                                                   std::span<const std::size_t> frames, double period) {
   const FrameSpan span = run_span(c, wing, frames.front(), frames.back(), period);
-  std::vector<bool> known(span.known.size());
-  for (std::size_t i = 0; i < known.size(); ++i) known[i] = span.known[i] && !c.is_missing(span.first + i, thorax);
-  const ResidualSeries s(std::move(known), [&](std::size_t i) {
-    const std::size_t f = span.first + i;
-    return Eigen::Vector3d(c.position(f, wing) - c.position(f, thorax));
-  });
-  std::vector<std::size_t> local(frames.size());
-  for (std::size_t i = 0; i < frames.size(); ++i) local[i] = frames[i] - span.first;
-  return estimate_residual(s, local, period);
+  return thorax_residual_at(c, thorax, wing, span, frames, period, LocalScale::compute);
 }
 
+// What is still missing of `wing` (both wings missing, or no mirror there): the spline through
+// its known samples (measured on the benchmark: better than thorax + residual over both-wing gaps),
+// with the error estimate of thorax + residual compared with it. Frames beyond the wing's known
+// range only with `extrapolate`.
 void fill_rest_by_spline(Capture& c, std::size_t thorax, std::size_t wing, double period, bool extrapolate) {
   std::vector<std::size_t> wanted;
   for (std::size_t f = 0; f < c.n_frames(); ++f)

@@ -70,33 +70,35 @@ struct MirrorBase {
   }
 };
 
-// Residual estimates of wing - base at `at`, from the span's known frames where the base is defined;
-// the base (MirrorBase or ThoraxBase) is computed only at the frames the estimate reads.
+// Residual estimates of `wing` - base at `at`, from the span's known frames where the base is
+// defined; the base (MirrorBase or ThoraxBase) is computed only at the frames the estimate reads.
 template <class Base>
-std::vector<ResidualEstimate> residual_at(const WingContext& c, const FrameSpan& s, const Base& base,
-                                          std::span<const std::size_t> at, LocalScale scale) {
+std::vector<ResidualEstimate> residual_at(const Capture& c, std::size_t wing, const FrameSpan& s, const Base& base,
+                                          std::span<const std::size_t> at, double period_frames, LocalScale scale) {
   std::vector<bool> known(span_size(s), false);
   for (std::size_t i = 0; i < span_size(s); ++i) known[i] = s.known[i] && base.defined(s.first + i);
   // One pointer captured, so std::function keeps the callable inline instead of allocating it.
   const struct {
-    const WingContext& c;
+    const Capture& c;
+    std::size_t wing;
     const FrameSpan& s;
     const Base& base;
-  } from{c, s, base};
+  } from{c, wing, s, base};
   const ResidualSeries r(std::move(known), [p = &from](std::size_t i) {
     const std::size_t f = p->s.first + i;
-    return Eigen::Vector3d(p->c.capture.position(f, p->c.wing) - p->base.at(f));
+    return Eigen::Vector3d(p->c.position(f, p->wing) - p->base.at(f));
   });
   std::vector<std::size_t> local(at.size());
   for (std::size_t i = 0; i < at.size(); ++i) local[i] = at[i] - s.first;
-  return estimate_residual(r, local, c.period_frames, scale);
+  return estimate_residual(r, local, period_frames, scale);
 }
 
 // The thorax as the base: the template of the wing's neighbouring wingbeats.
 struct ThoraxBase {
-  const WingContext& c;
-  bool defined(std::size_t f) const { return c.has(f, WingContext::k_thorax_present); }
-  Eigen::Vector3d at(std::size_t f) const { return c.capture.position(f, c.thorax); }
+  const Capture& c;
+  std::size_t thorax;
+  bool defined(std::size_t f) const { return !c.is_missing(f, thorax); }
+  Eigen::Vector3d at(std::size_t f) const { return c.position(f, thorax); }
 };
 
 // Not-a-knot spline of the wing through its known frames; NaN outside them. Only 32 knots each side
@@ -189,19 +191,27 @@ BodyPlanes body_planes(const Capture& capture, std::size_t thorax, const FillOpt
   return p;
 }
 
+std::vector<ResidualEstimate> thorax_residual_at(const Capture& capture, std::size_t thorax, std::size_t wing,
+                                                const FrameSpan& span, std::span<const std::size_t> at,
+                                                double period_frames, LocalScale scale) {
+  return residual_at(capture, wing, span, ThoraxBase{capture, thorax}, at, period_frames, scale);
+}
+
 WingPredictions predict_wing(const WingContext& context, const FrameSpan& span, std::span<const std::size_t> at,
                              Purpose purpose) {
   WingPredictions out;
   const MirrorBase mirror{context, RollCurve(context, span)};
   const LocalScale scale = purpose == Purpose::fill ? LocalScale::compute : LocalScale::skip;
-  out.mirror = residual_at(context, span, mirror, at, scale);
+  out.mirror = residual_at(context.capture, context.wing, span, mirror, at, context.period_frames, scale);
   using enum WingPredictor;
   out.value[std::size_t(mirror_residual)] = add_residual(mirror, out.mirror, at, false);
   out.value[std::size_t(mirror_periodic)] = add_residual(mirror, out.mirror, at, true);
   out.value[std::size_t(spline)] = spline_at(context, span, at);
-  const ThoraxBase thorax{context};
-  out.value[std::size_t(template_beat)] =
-      add_residual(thorax, residual_at(context, span, thorax, at, LocalScale::skip), at, true);
+  const ThoraxBase thorax{context.capture, context.thorax};
+  out.value[std::size_t(template_beat)] = add_residual(
+      thorax, thorax_residual_at(context.capture, context.thorax, context.wing, span, at, context.period_frames,
+                                 LocalScale::skip),
+      at, true);
   return out;
 }
 

@@ -81,6 +81,13 @@ enum class Purpose : bool { cross_check, fill };
 WingPredictions predict_wing(const WingContext& context, const FrameSpan& span, std::span<const std::size_t> at,
                              Purpose purpose);
 
+// Residual estimates of wing - thorax at `at` (ascending, inside the span, none known), from the
+// span's known frames where the thorax is present: the template predictor's residual, and the error
+// estimate of the frames left to the spline (model_fill.cpp).
+std::vector<ResidualEstimate> thorax_residual_at(const Capture& capture, std::size_t thorax, std::size_t wing,
+                                                const FrameSpan& span, std::span<const std::size_t> at,
+                                                double period_frames, LocalScale scale);
+
 // A measured sample of a marker (finite and FillMethod::measured).
 bool is_measured_sample(const Capture& capture, std::size_t frame, std::size_t marker);
 
