@@ -75,7 +75,7 @@ void add_bench_fill(CLI::App& app, Action& action) {
   auto args = std::make_shared<BenchArgs>();
   sub->add_option("data", args->inputs, "complete flights (a flight with gaps is cut to its longest complete stretch)")
       ->required();
-  sub->add_option("--protocol", args->protocol, "random30, random60, phase, both-wings")->capture_default_str();
+  sub->add_option("--protocol", args->protocol, std::string(tune::protocol_names()))->capture_default_str();
   sub->add_option("--seeds", args->n_seeds, "number of seeds (gap layouts) per flight")->capture_default_str()->check(CLI::Range(1, 1000));
   sub->add_option("--first-seed", args->first_seed, "first seed; the others follow")->capture_default_str();
   sub->add_option("--methods", args->methods, "comma-separated fill methods (default: all: " + fill::fill_method_names() + ")")

@@ -74,7 +74,7 @@ void add_tune(CLI::App& app, Action& action) {
       ->capture_default_str();
   sub->add_option("--method", args->method, "fill method whose step m is tuned with n, k: " + fill::fill_method_names())
       ->capture_default_str();
-  sub->add_option("--protocol", args->protocol, "gap protocol: random30, random60, phase, both-wings")->capture_default_str();
+  sub->add_option("--protocol", args->protocol, "gap protocol: " + std::string(tune::protocol_names()))->capture_default_str();
   sub->add_option("--seeds", args->n_seeds, "gap layouts per flight (also the GA runs)")->capture_default_str()->check(CLI::Range(1, 1000));
   sub->add_option("--first-seed", args->first_seed, "first seed; the others follow")->capture_default_str();
   sub->add_option("--groups", args->groups, "cross-validation groups: lines 'FLIGHT GROUP' (default: leave one flight out)")

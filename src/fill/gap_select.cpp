@@ -26,11 +26,13 @@ constexpr std::size_t k_min_scored_frames = 5;
 struct Sums {
   std::array<double, k_n_predictors> squared_mm2{};
   std::size_t scored = 0;
+  // Every scored frame's predictions, when the caller wants the weighted ones (CrossCheck::hidden).
+  std::vector<std::pair<HiddenSample, std::array<Eigen::Vector3d, k_n_predictors>>>* kept = nullptr;
 };
 
 // Hides [w_first, w_last] (clipped to the capture) and scores every predictor on its measured frames.
-void score_window(const WingContext& c, std::size_t g_first, std::size_t g_last, long w_first, long w_last,
-                  Sums& sums) {
+void score_window(const WingContext& c, const CrossCheckSpec& spec, std::size_t g_first, std::size_t g_last,
+                  long w_first, long w_last, std::uint8_t window, Sums& sums) {
   const long n = long(c.capture.n_frames());
   w_first = std::max(w_first, 0L), w_last = std::min(w_last, n - 1);
   if (w_first > w_last) return;
@@ -46,32 +48,41 @@ void score_window(const WingContext& c, std::size_t g_first, std::size_t g_last,
     const bool hidden = long(f) >= w_first && long(f) <= w_last;
     const bool measured = c.has(f, WingContext::k_wing_measured);
     span.known.push_back(measured && !hidden);
-    if (hidden && c.has(f, WingContext::k_wing_measured | WingContext::k_other_measured)) at.push_back(f);
+    const std::uint8_t needed = spec.needs_other_wing ? WingContext::k_wing_measured | WingContext::k_other_measured
+                                                      : WingContext::k_wing_measured;
+    if (hidden && c.has(f, needed)) at.push_back(f);
   }
   if (at.empty()) return;
-  const WingPredictions p = predict_wing(c, span, at, Purpose::cross_check);
+  const WingPredictions p = predict_wing(c, span, at, Purpose::cross_check, spec.predictors);
   // Only frames every predictor can predict, so all are compared on the same frames.
   for (std::size_t i = 0; i < at.size(); ++i) {
     bool all_finite = true;
-    for (std::size_t k = 0; k < k_n_predictors; ++k) all_finite = all_finite && p.value[k][i].allFinite();
+    for (std::size_t k = 0; k < k_n_predictors; ++k)
+      all_finite = all_finite && (!contains(spec.predictors, WingPredictor(k)) || p.value[k][i].allFinite());
     if (!all_finite) continue;
     ++sums.scored;
     for (std::size_t k = 0; k < k_n_predictors; ++k)
-      sums.squared_mm2[k] += (p.value[k][i] - c.capture.position(at[i], c.wing)).squaredNorm();
+      if (contains(spec.predictors, WingPredictor(k)))
+        sums.squared_mm2[k] += (p.value[k][i] - c.capture.position(at[i], c.wing)).squaredNorm();
+    if (!sums.kept) continue;
+    std::array<Eigen::Vector3d, k_n_predictors> values;
+    for (std::size_t k = 0; k < k_n_predictors; ++k) values[k] = p.value[k][i];
+    sums.kept->push_back({HiddenSample{at[i], window, {}}, values});
   }
 }
 
 // rms^-power of each predictor (the default's unpenalised), renormalised; the default alone when
 // too few frames were scored.
-GapWeights weights_from(const Sums& sums) {
+GapWeights weights_from(const Sums& sums, const CrossCheckSpec& spec) {
   GapWeights w;
   w.n_scored = sums.scored;
   w.rms_mm.fill(k_nan);
   w.weight.fill(0.0);
-  const auto fallback = std::size_t(WingPredictor::mirror_residual);
+  const auto fallback = std::size_t(spec.default_predictor);
   if (sums.scored < k_min_scored_frames) return w.weight[fallback] = 1.0, w;
   double total = 0.0;
   for (std::size_t k = 0; k < k_n_predictors; ++k) {
+    if (!contains(spec.predictors, WingPredictor(k))) continue;
     w.rms_mm[k] = std::sqrt(sums.squared_mm2[k] / double(sums.scored));
     const double rms = k == fallback ? w.rms_mm[k] : w.rms_mm[k] * (1.0 + k_penalty_rel) + k_penalty_mm;
     total += w.weight[k] = std::pow(std::max(rms, k_rms_floor_mm), -k_weight_power);
@@ -82,12 +93,30 @@ GapWeights weights_from(const Sums& sums) {
 
 }  // namespace
 
-GapWeights cross_check_weights(const WingContext& c, std::size_t first, std::size_t last) {
-  const long length = long(last - first + 1), step = length + long(k_window_margin_frames);
+std::array<long, k_n_windows> window_shifts(std::size_t first, std::size_t last) {
+  const long step = long(last - first + 1) + long(k_window_margin_frames);
+  return {-step, step, -2 * step, 2 * step};
+}
+
+CrossCheck cross_check(const WingContext& c, std::size_t first, std::size_t last, const CrossCheckSpec& spec,
+                       bool keep_hidden) {
+  std::vector<std::pair<HiddenSample, std::array<Eigen::Vector3d, k_n_predictors>>> kept;
   Sums sums;
-  for (const long shift : {-step, step, -2 * step, 2 * step})
-    score_window(c, first, last, long(first) + shift, long(last) + shift, sums);
-  return weights_from(sums);
+  if (keep_hidden) sums.kept = &kept;
+  const std::array<long, k_n_windows> shifts = window_shifts(first, last);
+  for (std::size_t w = 0; w < k_n_windows; ++w)
+    score_window(c, spec, first, last, long(first) + shifts[w], long(last) + shifts[w], std::uint8_t(w), sums);
+  CrossCheck out{weights_from(sums, spec), {}};
+  out.hidden.reserve(kept.size());
+  for (auto& [sample, values] : kept) {
+    sample.prediction = weighted_prediction(out.weights, values);
+    out.hidden.push_back(sample);
+  }
+  return out;
+}
+
+GapWeights cross_check_weights(const WingContext& c, std::size_t first, std::size_t last, const CrossCheckSpec& spec) {
+  return cross_check(c, first, last, spec, false).weights;
 }
 
 Eigen::Vector3d weighted_prediction(const GapWeights& weights,

@@ -3,12 +3,15 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdlib>
+#include <functional>
 
 #include <fmt/core.h>
 
 #include <papilio/core/parallel.hpp>
 #include <papilio/core/spline.hpp>
 #include <papilio/fill/gap_select.hpp>
+#include <papilio/fill/hankel_predictor.hpp>
 #include <papilio/fill/residual_estimate.hpp>
 #include <papilio/fill/spline_fill.hpp>
 #include <papilio/fill/symmetric.hpp>
@@ -54,24 +57,72 @@ struct FilledSample {
   double error_mm = k_nan;
 };
 
-// The run frames[0..] of consecutive wanted frames, filled by the predictors weighted by the
-// cross-check. Reads measured samples only, so runs can be computed in parallel.
-std::vector<FilledSample> fill_run(const WingContext& ctx, std::span<const std::size_t> frames,
-                                   const ModelFillConfig& config) {
+// The positions of the run frames[0..] of consecutive wanted frames: the predictors of `spec`
+// weighted by the cross-check (or config.only alone). Reads measured samples only, so runs can be
+// computed in parallel. `mirror` receives the mirror residual's estimates (for the error model)
+// when the spec has the mirror.
+std::vector<Eigen::Vector3d> predict_run(const WingContext& ctx, std::span<const std::size_t> frames,
+                                         const CrossCheckSpec& spec, const ModelFillConfig& config,
+                                         std::vector<ResidualEstimate>* mirror, std::vector<HiddenSample>* hidden) {
   GapWeights w;
   if (config.only) w.weight[std::size_t(*config.only)] = 1.0;
-  else w = cross_check_weights(ctx, frames.front(), frames.back());
+  else {
+    CrossCheck check = cross_check(ctx, frames.front(), frames.back(), spec, hidden != nullptr);
+    w = check.weights;
+    if (hidden) *hidden = std::move(check.hidden);
+  }
   const FrameSpan span = run_span(ctx.capture, ctx.wing, frames.front(), frames.back(), ctx.period_frames);
-  WingPredictions p = predict_wing(ctx, span, frames, Purpose::fill);
-  std::vector<FilledSample> out(frames.size());
+  const PredictorSet asked = config.only ? PredictorSet(spec.predictors | predictor_bit(*config.only)) : spec.predictors;
+  WingPredictions p = predict_wing(ctx, span, frames, Purpose::fill, asked);
+  std::vector<Eigen::Vector3d> out(frames.size());
   for (std::size_t i = 0; i < frames.size(); ++i) {
     std::array<Eigen::Vector3d, k_n_predictors> values;
     for (std::size_t k = 0; k < k_n_predictors; ++k) values[k] = p.value[k][i];
-    out[i].position = weighted_prediction(w, values);
-    p.mirror[i].from_mirror = true;
-    out[i].error_mm = estimated_error_mm(p.mirror[i], ctx.period_frames);
+    out[i] = weighted_prediction(w, values);
+  }
+  if (mirror) *mirror = std::move(p.mirror);
+  return out;
+}
+
+// The one-wing run frames[0..]: positions and the error model's estimates of the mirror residual.
+std::vector<FilledSample> fill_run(const WingContext& ctx, std::span<const std::size_t> frames,
+                                   const ModelFillConfig& config, std::vector<HiddenSample>* hidden) {
+  const CrossCheckSpec spec{k_all_predictors, ctx.default_predictor(), true};
+  std::vector<ResidualEstimate> mirror;
+  const std::vector<Eigen::Vector3d> positions = predict_run(ctx, frames, spec, config, &mirror, hidden);
+  std::vector<FilledSample> out(frames.size());
+  for (std::size_t i = 0; i < frames.size(); ++i) {
+    out[i].position = positions[i];
+    mirror[i].from_mirror = true;
+    out[i].error_mm = estimated_error_mm(mirror[i], ctx.period_frames);
   }
   return out;
+}
+
+// Fills one run of consecutive frames; writes the cross-check's hidden samples to `hidden` when
+// it is not null.
+using RunFill = std::function<std::vector<FilledSample>(std::span<const std::size_t>, std::vector<HiddenSample>*)>;
+
+// Every run of `wanted` frames of `wing` by `fill`: all in parallel (each reads measured samples
+// only), then written (FillMethod::model; NaN positions stay missing). Each run is appended to
+// `records`, with its hidden samples when the Hankel predictor will read them.
+void fill_runs(Capture& c, std::size_t wing, const std::vector<std::size_t>& wanted, const ModelFillConfig& config,
+               std::vector<GapRecord>& records, const RunFill& fill) {
+  const std::vector<std::pair<std::size_t, std::size_t>> runs = consecutive_runs(wanted);
+  std::vector<std::vector<FilledSample>> filled(runs.size());
+  const std::size_t first_record = records.size();
+  records.resize(first_record + runs.size());
+  const bool keep = config.hankel && !config.only;
+  parallel_for(runs.size(), 0, [&](std::size_t r) {
+    const auto [i0, i1] = runs[r];
+    records[first_record + r] = {wing, wanted[i0], wanted[i1], {}};
+    filled[r] = fill(std::span<const std::size_t>(wanted).subspan(i0, i1 - i0 + 1),
+                     keep ? &records[first_record + r].hidden : nullptr);
+  });
+  for (std::size_t r = 0; r < runs.size(); ++r)
+    for (std::size_t i = 0; i < filled[r].size(); ++i)
+      if (filled[r][i].position.allFinite())
+        c.set_position(wanted[runs[r].first + i], wing, filled[r][i].position, FillMethod::model, filled[r][i].error_mm);
 }
 
 bool has_complete_frame(const Capture& c, const WingSet& ws) {
@@ -82,23 +133,16 @@ bool has_complete_frame(const Capture& c, const WingSet& ws) {
 
 // One-wing frames of `wing` (missing while `other` is measured): every predictor over the whole
 // capture, weighted per gap by the cross-check.
+// Appends each run and its cross-check's hidden samples to `records` (for the Hankel predictor).
 void fill_one_wing(Capture& c, const BodyPlanes& planes, std::size_t thorax, std::size_t wing, std::size_t other,
-                   double period, const ModelFillConfig& config) {
+                   double period, const ModelFillConfig& config, std::vector<GapRecord>& records) {
   const WingContext ctx{c, planes, thorax, wing, other, period};
   std::vector<std::size_t> wanted;
   for (std::size_t f = 0; f < c.n_frames(); ++f)
     if (c.is_missing(f, wing) && measured(c, f, other) && !c.is_missing(f, thorax)) wanted.push_back(f);
-  const std::vector<std::pair<std::size_t, std::size_t>> runs = consecutive_runs(wanted);
-  // Every run reads measured samples only: all are computed in parallel, then written.
-  std::vector<std::vector<FilledSample>> filled(runs.size());
-  parallel_for(runs.size(), 0, [&](std::size_t r) {
-    const auto [i0, i1] = runs[r];
-    filled[r] = fill_run(ctx, std::span<const std::size_t>(wanted).subspan(i0, i1 - i0 + 1), config);
+  fill_runs(c, wing, wanted, config, records, [&](std::span<const std::size_t> frames, std::vector<HiddenSample>* hidden) {
+    return fill_run(ctx, frames, config, hidden);
   });
-  for (std::size_t r = 0; r < runs.size(); ++r)
-    for (std::size_t i = 0; i < filled[r].size(); ++i)
-      if (filled[r][i].position.allFinite())
-        c.set_position(wanted[runs[r].first + i], wing, filled[r][i].position, FillMethod::model, filled[r][i].error_mm);
 }
 
 // The residual estimates (wing - thorax) of the run frames[0..], from the span around it.
@@ -106,6 +150,35 @@ std::vector<ResidualEstimate> thorax_residual_run(const Capture& c, std::size_t 
                                                   std::span<const std::size_t> frames, double period) {
   const FrameSpan span = run_span(c, wing, frames.front(), frames.back(), period);
   return thorax_residual_at(c, thorax, wing, span, frames, period, LocalScale::compute);
+}
+
+// Frames where `wing` and `other` are both missing (the thorax present): the predictors that read
+// the wing alone (spline, flap spline, neighbouring wingbeats), weighted per gap by the cross-check
+// (windows of the wing hidden beside the gap), the spline the default. FillMethod::model, with the
+// error estimate of thorax + residual.
+void fill_both_missing(Capture& c, const BodyPlanes& planes, std::size_t thorax, std::size_t wing, std::size_t other,
+                       double period, const ModelFillConfig& config, std::vector<GapRecord>& records) {
+  const WingContext ctx{c, planes, thorax, wing, other, period};
+  // Only between the wing's first and last measured frames: beyond them is extrapolation.
+  std::size_t first = 0, last = c.n_frames();
+  while (first < c.n_frames() && !measured(c, first, wing)) ++first;
+  while (last > first && !measured(c, last - 1, wing)) --last;
+  std::vector<std::size_t> wanted;
+  for (std::size_t f = first; f < last; ++f)
+    if (c.is_missing(f, wing) && !measured(c, f, other) && !c.is_missing(f, thorax)) wanted.push_back(f);
+  const CrossCheckSpec spec{k_own_wing_predictors, WingPredictor::flap_spline, false};
+  const ModelFillConfig own = config.only && contains(k_own_wing_predictors, *config.only) ? config : ModelFillConfig{};
+  fill_runs(c, wing, wanted, config, records, [&](std::span<const std::size_t> frames, std::vector<HiddenSample>* hidden) {
+    const std::vector<Eigen::Vector3d> positions = predict_run(ctx, frames, spec, own, nullptr, hidden);
+    std::vector<ResidualEstimate> est = thorax_residual_run(c, thorax, wing, frames, period);
+    std::vector<FilledSample> out(frames.size());
+    for (std::size_t i = 0; i < frames.size(); ++i) {
+      out[i].position = positions[i];
+      est[i].interpolated = positions[i] - c.position(frames[i], thorax);
+      out[i].error_mm = estimated_error_mm(est[i], period);
+    }
+    return out;
+  });
 }
 
 // What is still missing of `wing` (both wings missing, or no mirror there): the spline through
@@ -182,10 +255,21 @@ Expected<FillReport> model_fill(Capture& capture, const FillOptions& options, co
   else
     capture.metadata["fill.period_frames"] = fmt::format("{:.2f}", period);
   // Both wings' one-wing frames are mirrored from the other's measured samples only.
-  fill_one_wing(capture, planes, ws.thorax, ws.left, ws.right, period, config);
-  fill_one_wing(capture, planes, ws.thorax, ws.right, ws.left, period, config);
+  std::vector<GapRecord> records;
+  fill_one_wing(capture, planes, ws.thorax, ws.left, ws.right, period, config, records);
+  fill_one_wing(capture, planes, ws.thorax, ws.right, ws.left, period, config, records);
+  fill_both_missing(capture, planes, ws.thorax, ws.left, ws.right, period, config, records);
+  fill_both_missing(capture, planes, ws.thorax, ws.right, ws.left, period, config, records);
   fill_rest_by_spline(capture, ws.thorax, ws.left, period, options.extrapolate);
   fill_rest_by_spline(capture, ws.thorax, ws.right, period, options.extrapolate);
+  if (config.hankel && !config.only && !std::getenv("XP_NO_HANKEL")) {
+    const HankelReport hankel = apply_hankel_predictor(capture, planes, ws, period, records);
+    report.notes.insert(report.notes.end(), hankel.notes.begin(), hankel.notes.end());
+    if (hankel.used)
+      capture.metadata["fill.hankel"] = fmt::format("window {} frames, rank {}, cross-check rms {:.2f} mm, {} of {} gaps",
+                                                    hankel.window_frames, hankel.rank, hankel.cross_check_rms_mm,
+                                                    hankel.n_gaps_blended, records.size());
+  }
   for (std::size_t m = 0; m < capture.n_markers(); ++m)
     if (m != ws.thorax) spline_fill_marker(capture, m, options.extrapolate);
   return report;

@@ -20,52 +20,72 @@ constexpr double k_roll_blend_rad = 0.25;
 std::size_t span_size(const FrameSpan& s) { return s.last - s.first + 1; }
 
 // phi (rad) across a span from the frames with thorax, other wing and known wing, unwrapped by pi,
-// blended cubic/PCHIP, held beyond the ends; empty without samples.
+// held beyond the ends; empty without samples. Two interpolants across a run of unknown frames:
+//   blended:  w cubic + (1 - w) PCHIP (below);
+//   two-line: the lines through the last two known samples before and the first two after the
+//             run, continued into it up to where they cross (exact for a piecewise-linear roll
+//             with one kink inside the run, as the released mirrored flights have:
+//             docs/algorithms.md); the blend where the lines do not cross inside the run.
 class RollCurve {
  public:
+  RollCurve() = default;
   RollCurve(const WingContext& c, const FrameSpan& s) {
-    std::vector<double> x, y;
-    x.reserve(span_size(s)), y.reserve(span_size(s));  // one allocation each, not a growth series
+    m_x.reserve(span_size(s)), m_y.reserve(span_size(s));  // one allocation each, not a growth series
     for (std::size_t i = 0; i < span_size(s); ++i) {
       const std::size_t f = s.first + i;
       if (!s.known[i]) continue;
       const double phi = c.raw_roll_rad[f];  // NaN unless thorax and other wing are measured too
       if (std::isnan(phi)) continue;
       // The plane is the same for phi and phi +- pi: keep phi continuous.
-      const double v = y.empty() ? phi : phi + std::round((y.back() - phi) / M_PI) * M_PI;
-      x.push_back(double(f));
-      y.push_back(v);
+      const double v = m_y.empty() ? phi : phi + std::round((m_y.back() - phi) / M_PI) * M_PI;
+      m_x.push_back(double(f));
+      m_y.push_back(v);
     }
-    if (x.empty()) return;
-    m_cubic = make_cubic_spline(x, y), m_monotone = make_pchip(x, y);
-    m_first = x.front(), m_last = x.back();
+    if (m_x.empty()) return;
+    m_cubic = make_cubic_spline(m_x, m_y), m_monotone = make_pchip(m_x, m_y);
   }
   bool empty() const { return m_cubic.empty(); }
 
   double at(std::size_t frame) const {
-    const double t = std::clamp(double(frame), m_first, m_last);
+    const double t = std::clamp(double(frame), m_x.front(), m_x.back());
     const double a = m_cubic(t), b = m_monotone(t);
     const double u = (a - b) / k_roll_blend_rad;
     const double w = std::exp(-u * u);
     return w * a + (1.0 - w) * b;
   }
 
+  double two_line_at(std::size_t frame) const {
+    const double t = double(frame);
+    const auto next = std::size_t(std::lower_bound(m_x.begin(), m_x.end(), t) - m_x.begin());
+    if (next < 2 || next + 1 >= m_x.size() || m_x[next] == t) return at(frame);
+    const std::size_t a = next - 1, b = next;  // the known samples either side
+    if (m_x[a] - m_x[a - 1] != 1.0 || m_x[b + 1] - m_x[b] != 1.0) return at(frame);
+    const double slope_a = m_y[a] - m_y[a - 1], slope_b = m_y[b + 1] - m_y[b];
+    if (slope_a == slope_b) return m_y[a] + slope_a * (t - m_x[a]);
+    // The lines phi_a + slope_a (x - x_a) and phi_b + slope_b (x - x_b) cross at x_cross.
+    const double x_cross = (m_y[b] - m_y[a] + slope_a * m_x[a] - slope_b * m_x[b]) / (slope_a - slope_b);
+    if (!(x_cross >= m_x[a] && x_cross <= m_x[b])) return m_y[a] + (m_y[b] - m_y[a]) * (t - m_x[a]) / (m_x[b] - m_x[a]);
+    return t <= x_cross ? m_y[a] + slope_a * (t - m_x[a]) : m_y[b] + slope_b * (t - m_x[b]);
+  }
+
  private:
+  std::vector<double> m_x, m_y;
   PiecewiseCubic m_cubic, m_monotone;
-  double m_first = 0, m_last = 0;
 };
 
 // The mirror of the other wing through the plane of roll phi: defined where the other wing is
 // measured, the thorax present and the reference plane defined, given a roll curve.
 struct MirrorBase {
   const WingContext& c;
-  RollCurve roll;
+  const RollCurve& roll;
+  bool two_line = false;  // RollCurve::two_line_at instead of the blend
 
   bool defined(std::size_t f) const {
     return !roll.empty() && c.has(f, WingContext::k_other_measured | WingContext::k_thorax_present | WingContext::k_plane);
   }
   Eigen::Vector3d at(std::size_t f) const {
-    const Eigen::Vector3d n = actual_normal(c.planes.axes[f], c.planes.n_zero[f], roll.at(f));
+    const double phi = two_line ? roll.two_line_at(f) : roll.at(f);
+    const Eigen::Vector3d n = actual_normal(c.planes.axes[f], c.planes.n_zero[f], phi);
     return mirror_point(c.capture.position(f, c.other), c.capture.position(f, c.thorax), n);
   }
 };
@@ -101,16 +121,22 @@ struct ThoraxBase {
   Eigen::Vector3d at(std::size_t f) const { return c.position(f, thorax); }
 };
 
-// Not-a-knot spline of the wing through its known frames; NaN outside them. Only 32 knots each side
-// of the queried frames: a knot's influence on a cubic spline decays by ~0.27 per knot, so farther
-// ones change nothing but the cost (as core's fill_gaps).
-std::vector<Eigen::Vector3d> spline_at(const WingContext& c, const FrameSpan& s, std::span<const std::size_t> at) {
-  std::vector<Eigen::Vector3d> out(at.size(), k_nan3);
+// The knots that decide a spline at the frames `at`: the span's known frames, 32 each side of `at`
+// (a knot's influence on a cubic spline decays by ~0.27 per knot, so farther ones change nothing
+// but the cost, as core's fill_gaps), and the span's first and last known frames. Empty with
+// fewer than two known frames.
+struct KnotWindow {
+  std::vector<std::size_t> frames;
+  double first_known = 0, last_known = 0;
+};
+
+KnotWindow knot_window(const FrameSpan& s, std::span<const std::size_t> at) {
+  KnotWindow w;
   const std::size_t n = span_size(s);
-  std::size_t first_known = 0, last_known = n;  // the span's first and last known frames (offsets)
+  std::size_t first_known = 0, last_known = n;  // offsets
   while (first_known < n && !s.known[first_known]) ++first_known;
   while (last_known > first_known && !s.known[last_known - 1]) --last_known;
-  if (first_known == n || last_known - 1 == first_known) return out;  // fewer than two knots
+  if (first_known == n || last_known - 1 == first_known) return w;  // fewer than two knots
   --last_known;
   constexpr std::size_t k_window_knots = 32;
   std::size_t lo = at.front() - s.first, hi = at.back() - s.first;
@@ -120,26 +146,82 @@ std::vector<Eigen::Vector3d> spline_at(const WingContext& c, const FrameSpan& s,
   for (std::size_t k = 0; k < k_window_knots && hi < last_known; ++k)
     do ++hi;
     while (!s.known[hi]);
-  std::vector<double> x;
-  std::array<std::vector<double>, 3> y;
-  const std::size_t most = std::min(hi, last_known) + 1 - std::max(lo, first_known);
-  x.reserve(most);
-  for (auto& axis : y) axis.reserve(most);
-  for (std::size_t i = std::max(lo, first_known); i <= std::min(hi, last_known); ++i) {
-    if (!s.known[i]) continue;
-    const Eigen::Vector3d p = c.capture.position(s.first + i, c.wing);
-    x.push_back(double(s.first + i));
-    for (int a = 0; a < 3; ++a) y[a].push_back(p[a]);
-  }
+  lo = std::max(lo, first_known), hi = std::min(hi, last_known);
+  w.frames.reserve(hi + 1 - lo);
+  for (std::size_t i = lo; i <= hi; ++i)
+    if (s.known[i]) w.frames.push_back(s.first + i);
+  w.first_known = double(s.first + first_known), w.last_known = double(s.first + last_known);
+  return w;
+}
+
+// Not-a-knot splines of three series y[a] through the knots x (one elimination), at `at`; NaN
+// outside (first, last).
+std::vector<Eigen::Vector3d> splines_at(const std::vector<double>& x, const std::array<std::vector<double>, 3>& y,
+                                        std::span<const std::size_t> at, double first, double last) {
+  std::vector<Eigen::Vector3d> out(at.size(), k_nan3);
   std::vector<double> t(at.size()), v(at.size());
   for (std::size_t i = 0; i < at.size(); ++i) t[i] = double(at[i]);
-  const double x_first = double(s.first + first_known), x_last = double(s.first + last_known);
   const std::array<std::span<const double>, 3> ys{y[0], y[1], y[2]};
-  const std::vector<PiecewiseCubic> splines = make_cubic_splines(x, ys);  // one elimination, three axes
+  const std::vector<PiecewiseCubic> splines = make_cubic_splines(x, ys);
   for (int a = 0; a < 3; ++a) {
     splines[std::size_t(a)].evaluate_sorted(t, v);
     for (std::size_t i = 0; i < at.size(); ++i)
-      if (t[i] > x_first && t[i] < x_last) out[i][a] = v[i];
+      if (t[i] > first && t[i] < last) out[i][a] = v[i];
+  }
+  return out;
+}
+
+// Not-a-knot spline of the wing through its known frames; NaN outside them.
+std::vector<Eigen::Vector3d> spline_at(const WingContext& c, const FrameSpan& s, std::span<const std::size_t> at) {
+  const KnotWindow k = knot_window(s, at);
+  if (k.frames.empty()) return std::vector<Eigen::Vector3d>(at.size(), k_nan3);
+  std::vector<double> x;
+  std::array<std::vector<double>, 3> y;
+  x.reserve(k.frames.size());
+  for (auto& axis : y) axis.reserve(k.frames.size());
+  for (std::size_t f : k.frames) {
+    const Eigen::Vector3d p = c.capture.position(f, c.wing);
+    x.push_back(double(f));
+    for (int a = 0; a < 3; ++a) y[a].push_back(p[a]);
+  }
+  return splines_at(x, y, at, k.first_known, k.last_known);
+}
+
+// The wing-to-thorax vector v (body frame) as (radius, sweep = asin(v_x / r), flap = atan2(v_z, v_y)):
+// the flap angle about the body axis, the sweep along it. And back.
+Eigen::Vector3d flap_coordinates(const Eigen::Vector3d& v) {
+  const double r = v.norm();
+  return {r, std::asin(std::clamp(v.x() / r, -1.0, 1.0)), std::atan2(v.z(), v.y())};
+}
+Eigen::Vector3d from_flap_coordinates(const Eigen::Vector3d& q) {
+  const double across = q[0] * std::cos(q[1]);
+  return {q[0] * std::sin(q[1]), across * std::cos(q[2]), across * std::sin(q[2])};
+}
+
+// The wing's not-a-knot spline in flap coordinates about the thorax (heading frame), through the
+// known frames where the thorax and heading are defined: the wing sweeps an arc about its hinge,
+// which a spline of x, y, z cuts short (docs/algorithms.md). NaN outside the known frames.
+std::vector<Eigen::Vector3d> flap_spline_at(const WingContext& c, const FrameSpan& s, std::span<const std::size_t> at) {
+  std::vector<Eigen::Vector3d> out(at.size(), k_nan3);
+  const KnotWindow k = knot_window(s, at);
+  std::vector<double> x;
+  std::array<std::vector<double>, 3> y;
+  x.reserve(k.frames.size());
+  for (auto& axis : y) axis.reserve(k.frames.size());
+  for (std::size_t f : k.frames) {
+    if (!c.has(f, WingContext::k_thorax_present)) continue;
+    const Eigen::Matrix3d r = heading_frame(c.planes.axes[f]);
+    const Eigen::Vector3d q = flap_coordinates(r.transpose() * (c.capture.position(f, c.wing) - c.capture.position(f, c.thorax)));
+    if (!q.allFinite() || !(q[0] > 0.0)) continue;
+    const double flap = y[2].empty() ? q[2] : q[2] + std::round((y[2].back() - q[2]) / (2 * M_PI)) * 2 * M_PI;
+    x.push_back(double(f));
+    y[0].push_back(q[0]), y[1].push_back(q[1]), y[2].push_back(flap);
+  }
+  if (x.size() < 2) return out;
+  const std::vector<Eigen::Vector3d> q = splines_at(x, y, at, k.first_known, k.last_known);
+  for (std::size_t i = 0; i < at.size(); ++i) {
+    if (!q[i].allFinite() || !c.has(at[i], WingContext::k_thorax_present)) continue;
+    out[i] = c.capture.position(at[i], c.thorax) + heading_frame(c.planes.axes[at[i]]) * from_flap_coordinates(q[i]);
   }
   return out;
 }
@@ -156,7 +238,32 @@ std::vector<Eigen::Vector3d> add_residual(const Base& base, const std::vector<Re
   return out;
 }
 
+// Share of measured roll samples whose two neighbours are measured too and lie on one line with it.
+bool piecewise_linear(const std::vector<double>& roll_rad) {
+  constexpr double k_tolerance_rad = 1e-6;
+  std::size_t triples = 0, straight = 0;
+  for (std::size_t f = 1; f + 1 < roll_rad.size(); ++f) {
+    const double a = roll_rad[f - 1], b = roll_rad[f], c = roll_rad[f + 1];
+    if (std::isnan(a) || std::isnan(b) || std::isnan(c)) continue;
+    ++triples;
+    // phi is defined modulo pi: the second difference of the unwrapped samples.
+    const double ab = b - a - std::round((b - a) / M_PI) * M_PI, bc = c - b - std::round((c - b) / M_PI) * M_PI;
+    straight += std::abs(bc - ab) < k_tolerance_rad ? 1 : 0;
+  }
+  return triples >= 10 && 2 * straight > triples;
+}
+
 }  // namespace
+
+Eigen::Matrix3d heading_frame(const Eigen::Vector3d& axis) {
+  const Eigen::Vector3d x = Eigen::Vector3d(axis.x(), axis.y(), 0.0);
+  Eigen::Matrix3d r = Eigen::Matrix3d::Constant(k_nan);
+  if (!(x.norm() > 1e-9)) return r;
+  r.col(0) = x.normalized();
+  r.col(2) = Eigen::Vector3d::UnitZ();
+  r.col(1) = r.col(2).cross(r.col(0));
+  return r;
+}
 
 bool is_measured_sample(const Capture& capture, std::size_t frame, std::size_t marker) {
   return is_measured(capture.fill(frame, marker)) && !capture.is_missing(frame, marker);
@@ -180,6 +287,7 @@ WingContext::WingContext(const Capture& capture_, const BodyPlanes& planes_, std
                                                 capture.position(f, other));
     }
   });
+  roll_is_piecewise_linear = piecewise_linear(raw_roll_rad);
 }
 
 BodyPlanes body_planes(const Capture& capture, std::size_t thorax, const FillOptions& options) {
@@ -198,20 +306,34 @@ std::vector<ResidualEstimate> thorax_residual_at(const Capture& capture, std::si
 }
 
 WingPredictions predict_wing(const WingContext& context, const FrameSpan& span, std::span<const std::size_t> at,
-                             Purpose purpose) {
-  WingPredictions out;
-  const MirrorBase mirror{context, RollCurve(context, span)};
-  const LocalScale scale = purpose == Purpose::fill ? LocalScale::compute : LocalScale::skip;
-  out.mirror = residual_at(context.capture, context.wing, span, mirror, at, context.period_frames, scale);
+                             Purpose purpose, PredictorSet predictors) {
   using enum WingPredictor;
-  out.value[std::size_t(mirror_residual)] = add_residual(mirror, out.mirror, at, false);
-  out.value[std::size_t(mirror_periodic)] = add_residual(mirror, out.mirror, at, true);
-  out.value[std::size_t(spline)] = spline_at(context, span, at);
-  const ThoraxBase thorax{context.capture, context.thorax};
-  out.value[std::size_t(template_beat)] = add_residual(
-      thorax, thorax_residual_at(context.capture, context.thorax, context.wing, span, at, context.period_frames,
-                                 LocalScale::skip),
-      at, true);
+  WingPredictions out;
+  for (auto& v : out.value) v.assign(at.size(), k_nan3);
+  const bool mirrors = contains(predictors, mirror_residual) || contains(predictors, mirror_periodic) ||
+                       contains(predictors, mirror_two_line);
+  const RollCurve roll = mirrors ? RollCurve(context, span) : RollCurve();
+  if (contains(predictors, mirror_residual) || contains(predictors, mirror_periodic)) {
+    const MirrorBase mirror{context, roll};
+    const LocalScale scale = purpose == Purpose::fill ? LocalScale::compute : LocalScale::skip;
+    out.mirror = residual_at(context.capture, context.wing, span, mirror, at, context.period_frames, scale);
+    if (contains(predictors, mirror_residual)) out.value[std::size_t(mirror_residual)] = add_residual(mirror, out.mirror, at, false);
+    if (contains(predictors, mirror_periodic)) out.value[std::size_t(mirror_periodic)] = add_residual(mirror, out.mirror, at, true);
+  }
+  if (contains(predictors, mirror_two_line)) {
+    const MirrorBase kinked{context, roll, true};
+    out.value[std::size_t(mirror_two_line)] = add_residual(
+        kinked, residual_at(context.capture, context.wing, span, kinked, at, k_nan, LocalScale::skip), at, false);
+  }
+  if (contains(predictors, spline)) out.value[std::size_t(spline)] = spline_at(context, span, at);
+  if (contains(predictors, flap_spline)) out.value[std::size_t(flap_spline)] = flap_spline_at(context, span, at);
+  if (contains(predictors, template_beat)) {
+    const ThoraxBase thorax{context.capture, context.thorax};
+    out.value[std::size_t(template_beat)] = add_residual(
+        thorax, thorax_residual_at(context.capture, context.thorax, context.wing, span, at, context.period_frames,
+                                   LocalScale::skip),
+        at, true);
+  }
   return out;
 }
 

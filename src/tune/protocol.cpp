@@ -11,11 +11,12 @@
 namespace papilio::tune {
 namespace {
 
-constexpr std::array<std::pair<Protocol, std::string_view>, 4> k_protocol_names{{
+constexpr std::array<std::pair<Protocol, std::string_view>, 5> k_protocol_names{{
     {Protocol::random30, "random30"},
     {Protocol::random60, "random60"},
     {Protocol::phase, "phase"},
     {Protocol::both_wings, "both-wings"},
+    {Protocol::both_wings_long, "both-wings-long"},
 }};
 
 struct RandomLayout {
@@ -28,6 +29,7 @@ RandomLayout layout_of(Protocol protocol) {
   switch (protocol) {
     case Protocol::random60: return {0.6, 10, 60};
     case Protocol::both_wings: return {0.3, 10, 30};
+    case Protocol::both_wings_long: return {0.3, 10, 60};
     default: return {0.3, 10, 60};
   }
 }
@@ -105,7 +107,7 @@ std::optional<Protocol> protocol_from_string(std::string_view name) {
   return std::nullopt;
 }
 
-std::string_view protocol_names() { return "random30, random60, phase, both-wings"; }
+std::string_view protocol_names() { return "random30, random60, phase, both-wings, both-wings-long"; }
 
 Status GapOptions::validate() const {
   if (margin_frames > 1000) return usage_error("gap margin of " + std::to_string(margin_frames) + " frames is too large");
@@ -129,7 +131,7 @@ Expected<GapMask> make_gaps(std::size_t n_frames, const std::vector<double>& ele
     mask.left = phase_gaps(elevation_sum_rad, options.margin_frames);
   } else {
     mask.left = random_gaps(n_frames, layout, options.margin_frames, rng);
-    if (options.protocol == Protocol::both_wings) mask.right = mask.left;
+    if (options.protocol == Protocol::both_wings || options.protocol == Protocol::both_wings_long) mask.right = mask.left;
   }
   return mask;
 }

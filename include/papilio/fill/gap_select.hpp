@@ -7,6 +7,8 @@
 // samples are used: never the truth of the gap.
 #include <array>
 #include <cstddef>
+#include <limits>
+#include <vector>
 
 #include <papilio/fill/wing_predictors.hpp>
 
@@ -18,9 +20,39 @@ struct GapWeights {
   std::size_t n_scored = 0;                     // hidden frames scored
 };
 
+// Which predictors a gap's cross-check weighs, and what it scores.
+struct CrossCheckSpec {
+  PredictorSet predictors = k_all_predictors;
+  // Its RMS is taken as it is; the others' count as rms (1 + 20%) + 1 mm, so they must beat it clearly.
+  WingPredictor default_predictor = WingPredictor::mirror_residual;
+  // Score only hidden frames where the other wing is measured (a one-wing gap); else every hidden
+  // frame where the wing is (a gap where both wings are missing).
+  bool needs_other_wing = true;
+};
+
+// The cross-check's windows: shifts (frames) of the gap [first, last] that are hidden in turn:
+// -s, +s, -2s, +2s with s = length + 3 (clipped to the capture where they are used).
+inline constexpr std::size_t k_n_windows = 4;
+std::array<long, k_n_windows> window_shifts(std::size_t first, std::size_t last);
+
+// One hidden, scored frame of a gap's cross-check: its window (index into window_shifts) and the
+// predictors weighted as the gap's fill is (the gap's final weights).
+struct HiddenSample {
+  std::size_t frame = 0;
+  std::uint8_t window = 0;
+  Eigen::Vector3d prediction = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
+};
+struct CrossCheck {
+  GapWeights weights;
+  std::vector<HiddenSample> hidden;  // filled only when asked for (keep_hidden)
+};
+CrossCheck cross_check(const WingContext& context, std::size_t first, std::size_t last, const CrossCheckSpec& spec,
+                       bool keep_hidden);
+
 // Weights for the gap [first, last] of context.wing (frames missing while the other wing is
-// measured). A predictor that cannot predict most of the scored frames gets weight 0.
-GapWeights cross_check_weights(const WingContext& context, std::size_t first, std::size_t last);
+// measured, or both missing). A predictor that cannot predict most of the scored frames gets weight 0.
+GapWeights cross_check_weights(const WingContext& context, std::size_t first, std::size_t last,
+                               const CrossCheckSpec& spec);
 
 // The weighted mean of the finite predictions values[p] (weights renormalised over them); NaN
 // when none is finite.

@@ -8,7 +8,12 @@
 //                    its mismatch at the gap's edges (residual_estimate.hpp);
 //   spline:          not-a-knot cubic spline of the wing itself (NaN beyond its known frames);
 //   template_beat:   thorax + the wing-to-thorax vector one and two wingbeats away, corrected at
-//                    the edges: the neighbouring wingbeats of the same wing.
+//                    the edges: the neighbouring wingbeats of the same wing;
+//   mirror_two_line: mirror_residual with the roll continued by the two lines through the known
+//                    samples either side of the gap, up to where they cross (a piecewise-linear
+//                    roll with one kink in the gap is exact);
+//   flap_spline:     not-a-knot spline of the wing about the thorax in the heading frame, in
+//                    (radius, sweep, flap angle about the body axis): the arc the wing sweeps.
 // Positions in mm, frames 0-based; NaN where a predictor cannot say anything.
 #include <array>
 #include <cstdint>
@@ -24,8 +29,25 @@
 
 namespace papilio::fill {
 
-enum class WingPredictor : std::uint8_t { mirror_residual, mirror_periodic, spline, template_beat };
-inline constexpr std::size_t k_n_predictors = 4;
+enum class WingPredictor : std::uint8_t {
+  mirror_residual,
+  mirror_periodic,
+  spline,
+  template_beat,
+  mirror_two_line,
+  flap_spline,
+};
+inline constexpr std::size_t k_n_predictors = 6;
+
+// A set of predictors: bit p for WingPredictor p.
+using PredictorSet = std::uint8_t;
+constexpr PredictorSet predictor_bit(WingPredictor p) { return PredictorSet(1u << unsigned(p)); }
+constexpr bool contains(PredictorSet set, WingPredictor p) { return (set & predictor_bit(p)) != 0; }
+inline constexpr PredictorSet k_all_predictors = PredictorSet((1u << k_n_predictors) - 1);
+// The predictors of a gap where both wings are missing: those that read no sample of the other
+// wing, less the neighbouring wingbeats (alone 2x the spline's error there, docs/algorithms.md).
+inline constexpr PredictorSet k_own_wing_predictors =
+    PredictorSet(predictor_bit(WingPredictor::spline) | predictor_bit(WingPredictor::flap_spline));
 
 // Body axis (Eq. 1, step m) and reference normal n_zero at every frame; they depend on the thorax
 // only, so they are computed once per fill.
@@ -61,6 +83,14 @@ struct WingContext {
   // roll_from_wing_vector (model_fill.hpp) where thorax and both wings are measured, else NaN
   // (rad, not unwrapped).
   std::vector<double> raw_roll_rad;
+  // Most measured roll samples lie on a line with their neighbours (|second difference| < 1e-6
+  // rad): the roll is piecewise linear, as in a capture whose wing was made by a mirror fill with
+  // the roll interpolated linearly (the released mirrored flights). The cross-check then takes
+  // mirror_two_line as its default predictor instead of mirror_residual.
+  bool roll_is_piecewise_linear = false;
+  WingPredictor default_predictor() const {
+    return roll_is_piecewise_linear ? WingPredictor::mirror_two_line : WingPredictor::mirror_residual;
+  }
 };
 
 // Frames [first, last] the predictors look at; known[f - first]: the wing's sample at f may be used
@@ -78,8 +108,10 @@ struct WingPredictions {
   std::vector<ResidualEstimate> mirror;
 };
 enum class Purpose : bool { cross_check, fill };
+// Predictors not in `predictors` are NaN; the mirror estimates are computed when mirror_residual
+// or mirror_periodic is asked for.
 WingPredictions predict_wing(const WingContext& context, const FrameSpan& span, std::span<const std::size_t> at,
-                             Purpose purpose);
+                             Purpose purpose, PredictorSet predictors = k_all_predictors);
 
 // Residual estimates of wing - thorax at `at` (ascending, inside the span, none known), from the
 // span's known frames where the thorax is present: the template predictor's residual, and the error
@@ -87,6 +119,10 @@ WingPredictions predict_wing(const WingContext& context, const FrameSpan& span, 
 std::vector<ResidualEstimate> thorax_residual_at(const Capture& capture, std::size_t thorax, std::size_t wing,
                                                 const FrameSpan& span, std::span<const std::size_t> at,
                                                 double period_frames, LocalScale scale);
+
+// The heading frame at a frame of body axis `axis`: columns x (the axis' horizontal direction), y =
+// z x x (to the left), z (up). NaN when the axis is vertical or undefined.
+Eigen::Matrix3d heading_frame(const Eigen::Vector3d& axis);
 
 // A measured sample of a marker (finite and FillMethod::measured).
 bool is_measured_sample(const Capture& capture, std::size_t frame, std::size_t marker);

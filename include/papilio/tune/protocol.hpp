@@ -17,11 +17,12 @@ enum class Protocol : std::uint8_t {
   random60,    // the same to ~60%
   phase,       // left wing removed on the 30% of frames with the largest sum of wing elevations
   both_wings,  // both wings removed together in 10..30-frame stretches until ~30% are removed
+  both_wings_long,  // the same with stretches of 10..60 frames (longer than a wingbeat)
 };
 
 std::string_view to_string(Protocol protocol);
 std::optional<Protocol> protocol_from_string(std::string_view name);
-// "random30, random60, phase, both-wings" (for help and error messages).
+// "random30, random60, phase, both-wings, both-wings-long" (for help and error messages).
 std::string_view protocol_names();
 
 struct GapOptions {

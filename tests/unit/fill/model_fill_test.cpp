@@ -175,7 +175,8 @@ GapWeights weights_for_cut(Capture c, std::size_t first, std::size_t count) {
   test::cut(c, 2, first, count);
   const BodyPlanes planes = body_planes(c, 0, FillOptions{});
   const WingContext context{c, planes, 0, 2, 1, flap_period_frames(c, require_wing_set(c).value())};
-  return cross_check_weights(context, first, first + count - 1);
+  return cross_check_weights(context, first, first + count - 1,
+                             CrossCheckSpec{k_all_predictors, context.default_predictor(), true});
 }
 
 TEST(GapSelect, PicksTheSplineWhereTheMirrorIsWrong) {
@@ -189,7 +190,8 @@ TEST(GapSelect, PicksTheSplineWhereTheMirrorIsWrong) {
 TEST(GapSelect, KeepsTheMirrorOnAnExactMirror) {
   const GapWeights w = weights_for_cut(test::mirrored_flight(), 130, 40);
   EXPECT_GT(w.n_scored, 100u);
-  EXPECT_GT(w.weight[std::size_t(mirror_residual)], 0.9);
+  // Either roll interpolant of the mirror (the flight's roll is smooth: both are exact).
+  EXPECT_GT(w.weight[std::size_t(mirror_residual)] + w.weight[std::size_t(mirror_two_line)], 0.9);
   EXPECT_LT(w.weight[std::size_t(spline)], 0.01);
 }
 
@@ -207,11 +209,12 @@ TEST(GapSelect, ModelFillFollowsTheCrossCheck) {
 
 TEST(GapSelect, WeightedPredictionSkipsNaNAndRenormalises) {
   GapWeights w;
-  w.weight = {0.5, 0.25, 0.25, 0.0};
+  w.weight = {0.5, 0.25, 0.25, 0.0, 0.0, 0.0};
   const Eigen::Vector3d nan3 = Eigen::Vector3d::Constant(k_nan);
-  const Eigen::Vector3d p = weighted_prediction(w, {Eigen::Vector3d(2, 0, 0), nan3, Eigen::Vector3d(8, 0, 0), nan3});
+  const Eigen::Vector3d p =
+      weighted_prediction(w, {Eigen::Vector3d(2, 0, 0), nan3, Eigen::Vector3d(8, 0, 0), nan3, nan3, nan3});
   EXPECT_NEAR(p.x(), (0.5 * 2 + 0.25 * 8) / 0.75, 1e-12);
-  EXPECT_TRUE(std::isnan(weighted_prediction(w, {nan3, nan3, nan3, Eigen::Vector3d::Zero()}).x()));
+  EXPECT_TRUE(std::isnan(weighted_prediction(w, {nan3, nan3, nan3, Eigen::Vector3d::Zero(), nan3, nan3}).x()));
 }
 
 }  // namespace
