@@ -6,6 +6,7 @@
 
 #include <fmt/core.h>
 
+#include <papilio/fill/model_fill.hpp>
 #include <papilio/fill/registry.hpp>
 #include <papilio/core/parallel.hpp>
 
@@ -29,8 +30,13 @@ std::vector<std::string> chosen_methods(const BenchOptions& options) {
   return all;
 }
 
-Expected<FlightScore> run_one(const TruthFlight& flight, const std::string& method, std::uint64_t seed,
-                              const BenchOptions& options) {
+struct CaseResult {
+  FlightScore score;
+  CaseErrors errors;
+};
+
+Expected<CaseResult> run_one(const TruthFlight& flight, const std::string& method, std::uint64_t seed,
+                             double period_frames, const BenchOptions& options) {
   const WingSet wings = *require_wing_set(flight.truth);
   PAPILIO_TRY(const GapMask mask, case_gaps(flight.truth, wings, options.protocol, seed));
   Capture estimate = apply_gaps(flight.truth, wings, mask);
@@ -41,13 +47,14 @@ Expected<FlightScore> run_one(const TruthFlight& flight, const std::string& meth
     std::vector<std::string> notes;
     PAPILIO_CHECK(smooth::smooth_capture(estimate, options.paper_smoothing, notes));
   }
-  return score_flight(flight.truth, estimate, wings, mask);
+  return CaseResult{score_flight(flight.truth, estimate, wings, mask),
+                    case_errors(flight.truth, estimate, wings, mask, period_frames)};
 }
 
 Expected<BenchFlightInfo> flight_info(const TruthFlight& flight, const fill::MirrorOptions& mirror) {
   PAPILIO_TRY(const fill::MirrorReport report, fill::check_mirror(flight.truth, mirror));
   return BenchFlightInfo{flight.name, flight.truth.n_frames(), report.is_mirrored, report.mirrored_share(),
-                         report.dominant_step_m};
+                         report.dominant_step_m, fill::flap_period_frames(flight.truth, *require_wing_set(flight.truth))};
 }
 
 std::string describe_run(const BenchOptions& options) {
@@ -81,15 +88,20 @@ Expected<BenchResult> run_bench(const std::vector<TruthFlight>& flights, const B
   }
   const auto methods = chosen_methods(options);
   for (const auto& name : methods)
-    result.methods.push_back({name, std::vector<std::vector<FlightScore>>(flights.size(),
-                                                                          std::vector<FlightScore>(options.seeds.size()))});
+    result.methods.push_back({name,
+                              std::vector<std::vector<FlightScore>>(flights.size(), std::vector<FlightScore>(options.seeds.size())),
+                              std::vector<std::vector<CaseErrors>>(flights.size(), std::vector<CaseErrors>(options.seeds.size()))});
   const std::size_t n_seeds = options.seeds.size(), per_method = flights.size() * n_seeds;
   std::mutex lock;
   std::optional<Error> failure;
   parallel_for(methods.size() * per_method, thread_count(options.n_threads), [&](std::size_t job) {
     const std::size_t m = job / per_method, f = job % per_method / n_seeds, s = job % n_seeds;
-    auto score = run_one(flights[f], methods[m], options.seeds[s], options);
-    if (score) return void(result.methods[m].scores[f][s] = *score);
+    auto score = run_one(flights[f], methods[m], options.seeds[s], result.flights[f].period_frames, options);
+    if (score) {
+      result.methods[m].scores[f][s] = score->score;
+      result.methods[m].errors[f][s] = std::move(score->errors);
+      return;
+    }
     const std::lock_guard guard(lock);
     if (!failure) failure = bad_data(fmt::format("{}: {}: {}", flights[f].name, methods[m], score.error().message));
   });
@@ -101,6 +113,13 @@ std::vector<std::size_t> flight_subset(const BenchResult& result, int mirrored) 
   std::vector<std::size_t> out;
   for (std::size_t f = 0; f < result.flights.size(); ++f)
     if (mirrored < 0 || result.flights[f].is_mirrored == (mirrored == 1)) out.push_back(f);
+  return out;
+}
+
+std::vector<const CaseErrors*> case_records(const MethodScores& method, const std::vector<std::size_t>& flights) {
+  std::vector<const CaseErrors*> out;
+  for (std::size_t f : flights)
+    for (const CaseErrors& c : method.errors[f]) out.push_back(&c);
   return out;
 }
 

@@ -67,7 +67,7 @@ std::string format_bench_table(const BenchResult& r) {
     out += summary_row("", "mirrored", summarize(m, mirrored));
     out += summary_row("", "non-mirrored", summarize(m, plain));
   }
-  return out + per_flight_table(r);
+  return out + per_flight_table(r) + format_bench_figures(r);
 }
 
 nlohmann::json bench_to_json(const BenchResult& r) {
@@ -83,12 +83,14 @@ nlohmann::json bench_to_json(const BenchResult& r) {
                                     {"mirrored", r.flights[f].is_mirrored}};
     }
     entry["flights"] = std::move(flights);
+    entry["figures"] = bench_figures_json(m, r);
     methods[m.name] = std::move(entry);
   }
   nlohmann::json flights = nlohmann::json::array();
   for (const auto& f : r.flights)
     flights.push_back({{"name", f.name}, {"n_frames", f.n_frames}, {"mirrored", f.is_mirrored},
-                       {"mirrored_share", f.mirrored_share}, {"mirror_step_m", f.mirror_step_m}});
+                       {"mirrored_share", f.mirrored_share}, {"mirror_step_m", f.mirror_step_m},
+                       {"period_frames", number(f.period_frames)}});
   return {{"protocol", std::string(to_string(r.protocol))}, {"seeds", r.seeds}, {"methods", std::move(methods)},
           {"flights", std::move(flights)}, {"description", r.description}};
 }

@@ -13,6 +13,7 @@
 #include <papilio/fill/mirror_check.hpp>
 #include <papilio/fill/options.hpp>
 #include <papilio/smooth/savgol.hpp>
+#include <papilio/tune/fill_errors.hpp>
 #include <papilio/tune/grid.hpp>
 #include <papilio/tune/metrics.hpp>
 #include <papilio/tune/protocol.hpp>
@@ -41,11 +42,13 @@ struct BenchFlightInfo {
   bool is_mirrored = false;
   double mirrored_share = 0.0;  // share of frames that are exact mirrors
   int mirror_step_m = 0;        // the m the mirror matches most (0 = none)
+  double period_frames = k_nan;  // wingbeat of the truth (fill::flap_period_frames), NaN if none
 };
 
 struct MethodScores {
   std::string name;
   std::vector<std::vector<FlightScore>> scores;  // [flight][seed]
+  std::vector<std::vector<CaseErrors>> errors;   // [flight][seed]: per removed sample and filled run
 };
 
 struct BenchResult {
@@ -72,6 +75,18 @@ BenchSummary summarize(const MethodScores& method, const std::vector<std::size_t
 
 // Indices of the mirrored / non-mirrored / all flights.
 std::vector<std::size_t> flight_subset(const BenchResult& result, int mirrored);  // 1, 0, or -1 = all
+
+// The per-sample records of `method` on `flights` (indices), every seed: the input of the figures
+// of fill_errors.hpp.
+std::vector<const CaseErrors*> case_records(const MethodScores& method, const std::vector<std::size_t>& flights);
+
+// The field's figures (fill_errors.hpp) of every method, left wing: distribution by subset,
+// by gap length in frames and in wingbeats, edge jumps, the estimate's calibration by subset, and
+// per flight (mean / median / p95 / max). Appended to format_bench_table.
+std::string format_bench_figures(const BenchResult& result);
+// The same as JSON, per method: {"distribution": {SUBSET: {...}}, "by_gap_frames": [...],
+// "by_gap_wingbeats": [...], "edges": {...}, "calibration": {SUBSET: {...}}, "flights": {FILE: {...}}}.
+nlohmann::json bench_figures_json(const MethodScores& method, const BenchResult& result);
 
 // The readable table (per method: pooled, mirrored, non-mirrored; then per flight).
 std::string format_bench_table(const BenchResult& result);
