@@ -104,7 +104,7 @@ CrossCheck cross_check(const WingContext& c, std::size_t first, std::size_t last
   Sums sums;
   if (keep_hidden) sums.kept = &kept;
   const std::array<long, k_n_windows> shifts = window_shifts(first, last);
-  for (std::size_t w = 0; w < k_n_windows; ++w)
+  for (std::size_t w = 0; w < std::min(spec.n_windows, k_n_windows); ++w)
     score_window(c, spec, first, last, long(first) + shifts[w], long(last) + shifts[w], std::uint8_t(w), sums);
   CrossCheck out{weights_from(sums, spec), {}};
   out.hidden.reserve(kept.size());

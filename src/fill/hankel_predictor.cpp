@@ -73,7 +73,7 @@ BodySeries body_series(const Capture& c, const BodyPlanes& planes, const WingSet
 
 // One hidden sample of a round: its gap, frame, channel block and the local prediction (body frame).
 struct RoundSample {
-  std::size_t gap = 0;
+  std::size_t gap = 0, index = 0;  // gaps[gap].hidden[index]
   Eigen::Index frame = 0, block = 0;
   Eigen::Vector3d start;
 };
@@ -83,10 +83,11 @@ std::vector<RoundSample> round_samples(const Capture& c, const WingSet& ws, cons
                                        const std::vector<GapRecord>& gaps, std::uint8_t window) {
   std::vector<RoundSample> out;
   for (std::size_t g = 0; g < gaps.size(); ++g)
-    for (const HiddenSample& h : gaps[g].hidden) {
+    for (std::size_t i = 0; i < gaps[g].hidden.size(); ++i) {
+      const HiddenSample& h = gaps[g].hidden[i];
       if (h.window != window || !s.known(Eigen::Index(h.frame), block_of(ws, gaps[g].wing))) continue;
       const Eigen::Vector3d v = s.heading[h.frame].transpose() * (h.prediction - c.position(h.frame, ws.thorax));
-      if (v.allFinite()) out.push_back({g, Eigen::Index(h.frame), block_of(ws, gaps[g].wing), v});
+      if (v.allFinite()) out.push_back({g, i, Eigen::Index(h.frame), block_of(ws, gaps[g].wing), v});
     }
   return out;
 }
@@ -106,10 +107,12 @@ struct GapSums {
   }
 };
 
-// Hides the round's samples (started at the local prediction), completes, and scores them.
-void score_round(const BodySeries& s, const std::vector<RoundSample>& samples, const SsaOptions& options,
-                 GapSums& sums) {
-  if (samples.empty()) return;
+// Hides the round's samples (started at the local prediction), completes, and scores them;
+// returns the completion at each sample (heading frame, relative to the thorax).
+std::vector<Eigen::Vector3d> score_round(const BodySeries& s, const std::vector<RoundSample>& samples,
+                                         const SsaOptions& options, GapSums& sums) {
+  std::vector<Eigen::Vector3d> predicted;
+  if (samples.empty()) return predicted;
   Eigen::MatrixXd start = s.values;
   SsaMask known = s.known;
   for (const RoundSample& r : samples) {
@@ -117,16 +120,20 @@ void score_round(const BodySeries& s, const std::vector<RoundSample>& samples, c
     known.block(r.frame, r.block, 1, 3).setConstant(false);
   }
   const SsaResult done = ssa_complete(start, known, options);
+  predicted.reserve(samples.size());
   for (const RoundSample& r : samples) {
-    const double e2 = (done.series.block(r.frame, r.block, 1, 3) - s.values.block(r.frame, r.block, 1, 3)).squaredNorm();
+    predicted.push_back(done.series.block(r.frame, r.block, 1, 3).transpose());
+    const double e2 = (predicted.back().transpose() - s.values.block(r.frame, r.block, 1, 3)).squaredNorm();
     sums.squared_mm2[r.gap] += e2, ++sums.count[r.gap];
     sums.total_mm2 += e2, ++sums.total_count;
   }
+  return predicted;
 }
 
 struct Candidate {
   SsaOptions options;
   GapSums sums, second_round;  // rounds scored in parallel write apart
+  std::array<std::vector<Eigen::Vector3d>, k_n_windows> predicted;  // per round, per sample
 };
 
 std::vector<Candidate> candidates(std::size_t n_frames, double period, std::size_t n_gaps) {
@@ -174,6 +181,10 @@ double hankel_weight(const GapSums& hankel_sums, const GapSums& local, std::size
 
 }  // namespace
 
+bool hankel_applicable(std::size_t n_frames, double period_frames) {
+  return n_frames <= k_max_frames && std::isfinite(period_frames) && !candidates(n_frames, period_frames, 0).empty();
+}
+
 HankelReport apply_hankel_predictor(Capture& capture, const BodyPlanes& planes, const WingSet& ws,
                                     double period_frames, std::vector<GapRecord>& gaps) {
   HankelReport report;
@@ -199,8 +210,8 @@ HankelReport apply_hankel_predictor(Capture& capture, const BodyPlanes& planes, 
   // The candidates are compared on the first two rounds (the windows one gap length plus three
   // frames either side); the chosen one then predicts the other two, for the per-gap weights.
   parallel_for(cands.size() * 2, 0, [&](std::size_t job) {  // each job writes its own candidate's sums
-    GapSums& sums = job % 2 == 0 ? cands[job / 2].sums : cands[job / 2].second_round;
-    score_round(series, rounds[job % 2], cands[job / 2].options, sums);
+    Candidate& cand = cands[job / 2];
+    cand.predicted[job % 2] = score_round(series, rounds[job % 2], cand.options, job % 2 == 0 ? cand.sums : cand.second_round);
   });
   for (Candidate& c : cands) c.sums.add(c.second_round);
   const auto best = std::min_element(cands.begin(), cands.end(), [](const Candidate& a, const Candidate& b) {
@@ -209,7 +220,7 @@ HankelReport apply_hankel_predictor(Capture& capture, const BodyPlanes& planes, 
   parallel_for(k_n_windows - 2, 0, [&](std::size_t r) {
     GapSums& sums = r == 0 ? best->sums : best->second_round;
     if (r == 1) sums = GapSums::zeros(gaps.size());
-    score_round(series, rounds[2 + r], best->options, sums);
+    best->predicted[2 + r] = score_round(series, rounds[2 + r], best->options, sums);
   });
   best->sums.add(best->second_round);
   if (best->sums.total_count == 0) return report;
@@ -220,12 +231,21 @@ HankelReport apply_hankel_predictor(Capture& capture, const BodyPlanes& planes, 
   report.local_rms_mm = std::sqrt(local.total_mm2 / double(std::max<std::size_t>(local.total_count, 1)));
   if (!(report.cross_check_rms_mm * (1.0 + k_penalty_rel) + k_penalty_mm < report.local_rms_mm)) {
     report.used = false;  // worse than the local predictors over the capture's windows: not blended in
-    for (GapRecord& g : gaps) g.hidden = {};
     return report;
   }
   const SsaResult fill = ssa_complete(series.values, series.known, best->options);
+  std::vector<double> weight(gaps.size());
+  for (std::size_t g = 0; g < gaps.size(); ++g) weight[g] = hankel_weight(best->sums, local, g);
+  // The hidden samples' predictions become the blend's, as the gap's fill.
+  for (std::size_t w = 0; w < k_n_windows; ++w)
+    for (std::size_t i = 0; i < rounds[w].size(); ++i) {
+      const RoundSample& r = rounds[w][i];
+      HiddenSample& h = gaps[r.gap].hidden[r.index];
+      const Eigen::Vector3d hankel = capture.position(h.frame, ws.thorax) + series.heading[h.frame] * best->predicted[w][i];
+      if (weight[r.gap] > 0.0 && hankel.allFinite()) h.prediction = (1.0 - weight[r.gap]) * h.prediction + weight[r.gap] * hankel;
+    }
   for (std::size_t g = 0; g < gaps.size(); ++g) {
-    const double w = hankel_weight(best->sums, local, g);
+    const double w = weight[g];
     report.n_gaps_blended += w > 0.01 ? 1 : 0;
     if (!(w > 0.0)) continue;
     const Eigen::Index b = block_of(ws, gaps[g].wing);
@@ -238,7 +258,6 @@ HankelReport apply_hankel_predictor(Capture& capture, const BodyPlanes& planes, 
                            capture.error_mm(f, gaps[g].wing));
     }
   }
-  for (GapRecord& g : gaps) g.hidden = {};
   return report;
 }
 

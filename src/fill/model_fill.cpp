@@ -5,11 +5,13 @@
 #include <cmath>
 #include <cstdlib>
 #include <functional>
+#include <limits>
 
 #include <fmt/core.h>
 
 #include <papilio/core/parallel.hpp>
 #include <papilio/core/spline.hpp>
+#include <papilio/fill/error_calibration.hpp>
 #include <papilio/fill/gap_select.hpp>
 #include <papilio/fill/hankel_predictor.hpp>
 #include <papilio/fill/residual_estimate.hpp>
@@ -86,8 +88,9 @@ std::vector<Eigen::Vector3d> predict_run(const WingContext& ctx, std::span<const
 
 // The one-wing run frames[0..]: positions and the error model's estimates of the mirror residual.
 std::vector<FilledSample> fill_run(const WingContext& ctx, std::span<const std::size_t> frames,
-                                   const ModelFillConfig& config, std::vector<HiddenSample>* hidden) {
-  const CrossCheckSpec spec{k_all_predictors, ctx.default_predictor(), true};
+                                   const ModelFillConfig& config, std::size_t n_windows,
+                                   std::vector<HiddenSample>* hidden) {
+  const CrossCheckSpec spec{k_all_predictors, ctx.default_predictor(), true, n_windows};
   std::vector<ResidualEstimate> mirror;
   const std::vector<Eigen::Vector3d> positions = predict_run(ctx, frames, spec, config, &mirror, hidden);
   std::vector<FilledSample> out(frames.size());
@@ -103,21 +106,44 @@ std::vector<FilledSample> fill_run(const WingContext& ctx, std::span<const std::
 // it is not null.
 using RunFill = std::function<std::vector<FilledSample>(std::span<const std::size_t>, std::vector<HiddenSample>*)>;
 
-// Every run of `wanted` frames of `wing` by `fill`: all in parallel (each reads measured samples
-// only), then written (FillMethod::model; NaN positions stay missing). Each run is appended to
-// `records`, with its hidden samples when the Hankel predictor will read them.
-void fill_runs(Capture& c, std::size_t wing, const std::vector<std::size_t>& wanted, const ModelFillConfig& config,
+// How the runs of a capture are cross-checked, and what the fill keeps of each run's cross-check:
+// its errors (for the error estimate; the samples themselves for at most about
+// k_calibration_runs runs of a capture) and, when the Hankel predictor will run, the hidden samples.
+struct RunPlan {
+  bool keep_hidden = false;
+  std::size_t sample_every = 1;  // keep the calibration samples of every n-th run
+  std::size_t n_windows = k_n_windows;
+};
+constexpr std::size_t k_calibration_runs = 4000;
+// Above this many gaps (both wings), each hides only its nearest pair of windows: a long capture's
+// cross-check then costs half, and its many gaps still give the error model plenty of samples
+// (docs/performance.md).
+constexpr std::size_t k_many_runs = 1000;
+
+RunPlan plan_runs(const Capture& c, const WingSet& ws, bool keep_hidden) {
+  std::size_t runs = 0;  // runs of missing wing samples
+  for (std::size_t wing : {ws.left, ws.right})
+    for (std::size_t f = 0; f < c.n_frames(); ++f) runs += c.is_missing(f, wing) && (f == 0 || !c.is_missing(f - 1, wing));
+  return {keep_hidden, std::max<std::size_t>(1, runs / k_calibration_runs), runs > k_many_runs ? 2 : k_n_windows};
+}
+
+// Every run of `wanted` frames of ctx.wing by `fill`: all in parallel (each reads measured
+// samples only), then written (FillMethod::model; NaN positions stay missing). Each run is
+// appended to `records` with its cross-check's errors (and hidden samples, as `keep` says).
+void fill_runs(Capture& c, const WingContext& ctx, const std::vector<std::size_t>& wanted, const RunPlan& plan,
                std::vector<GapRecord>& records, const RunFill& fill) {
+  const std::size_t wing = ctx.wing;
   const std::vector<std::pair<std::size_t, std::size_t>> runs = consecutive_runs(wanted);
   std::vector<std::vector<FilledSample>> filled(runs.size());
   const std::size_t first_record = records.size();
   records.resize(first_record + runs.size());
-  const bool keep = config.hankel && !config.only;
   parallel_for(runs.size(), 0, [&](std::size_t r) {
     const auto [i0, i1] = runs[r];
-    records[first_record + r] = {wing, wanted[i0], wanted[i1], {}};
-    filled[r] = fill(std::span<const std::size_t>(wanted).subspan(i0, i1 - i0 + 1),
-                     keep ? &records[first_record + r].hidden : nullptr);
+    GapRecord& record = records[first_record + r];
+    record = {wing, wanted[i0], wanted[i1], {}, {}};
+    filled[r] = fill(std::span<const std::size_t>(wanted).subspan(i0, i1 - i0 + 1), &record.hidden);
+    record.calibration = gap_calibration(ctx, record.first, record.last, record.hidden, r % plan.sample_every == 0);
+    if (!plan.keep_hidden) record.hidden = {};
   });
   for (std::size_t r = 0; r < runs.size(); ++r)
     for (std::size_t i = 0; i < filled[r].size(); ++i)
@@ -135,13 +161,13 @@ bool has_complete_frame(const Capture& c, const WingSet& ws) {
 // capture, weighted per gap by the cross-check.
 // Appends each run and its cross-check's hidden samples to `records` (for the Hankel predictor).
 void fill_one_wing(Capture& c, const BodyPlanes& planes, std::size_t thorax, std::size_t wing, std::size_t other,
-                   double period, const ModelFillConfig& config, std::vector<GapRecord>& records) {
+                   double period, const ModelFillConfig& config, const RunPlan& plan, std::vector<GapRecord>& records) {
   const WingContext ctx{c, planes, thorax, wing, other, period};
   std::vector<std::size_t> wanted;
   for (std::size_t f = 0; f < c.n_frames(); ++f)
     if (c.is_missing(f, wing) && measured(c, f, other) && !c.is_missing(f, thorax)) wanted.push_back(f);
-  fill_runs(c, wing, wanted, config, records, [&](std::span<const std::size_t> frames, std::vector<HiddenSample>* hidden) {
-    return fill_run(ctx, frames, config, hidden);
+  fill_runs(c, ctx, wanted, plan, records, [&](std::span<const std::size_t> frames, std::vector<HiddenSample>* hidden) {
+    return fill_run(ctx, frames, config, plan.n_windows, hidden);
   });
 }
 
@@ -157,7 +183,7 @@ std::vector<ResidualEstimate> thorax_residual_run(const Capture& c, std::size_t 
 // (windows of the wing hidden beside the gap), the spline the default. FillMethod::model, with the
 // error estimate of thorax + residual.
 void fill_both_missing(Capture& c, const BodyPlanes& planes, std::size_t thorax, std::size_t wing, std::size_t other,
-                       double period, const ModelFillConfig& config, std::vector<GapRecord>& records) {
+                       double period, const ModelFillConfig& config, const RunPlan& plan, std::vector<GapRecord>& records) {
   const WingContext ctx{c, planes, thorax, wing, other, period};
   // Only between the wing's first and last measured frames: beyond them is extrapolation.
   std::size_t first = 0, last = c.n_frames();
@@ -166,9 +192,9 @@ void fill_both_missing(Capture& c, const BodyPlanes& planes, std::size_t thorax,
   std::vector<std::size_t> wanted;
   for (std::size_t f = first; f < last; ++f)
     if (c.is_missing(f, wing) && !measured(c, f, other) && !c.is_missing(f, thorax)) wanted.push_back(f);
-  const CrossCheckSpec spec{k_own_wing_predictors, WingPredictor::flap_spline, false};
+  const CrossCheckSpec spec{k_own_wing_predictors, WingPredictor::flap_spline, false, plan.n_windows};
   const ModelFillConfig own = config.only && contains(k_own_wing_predictors, *config.only) ? config : ModelFillConfig{};
-  fill_runs(c, wing, wanted, config, records, [&](std::span<const std::size_t> frames, std::vector<HiddenSample>* hidden) {
+  fill_runs(c, ctx, wanted, plan, records, [&](std::span<const std::size_t> frames, std::vector<HiddenSample>* hidden) {
     const std::vector<Eigen::Vector3d> positions = predict_run(ctx, frames, spec, own, nullptr, hidden);
     std::vector<ResidualEstimate> est = thorax_residual_run(c, thorax, wing, frames, period);
     std::vector<FilledSample> out(frames.size());
@@ -204,6 +230,70 @@ void fill_rest_by_spline(Capture& c, std::size_t thorax, std::size_t wing, doubl
   });
   for (std::size_t i = 0; i < wanted.size(); ++i)
     if (!c.is_missing(wanted[i], wing)) c.set_error_mm(wanted[i], wing, error_mm[i]);
+}
+
+// The runs' cross-check errors again, after the Hankel predictor changed the predictions of the
+// hidden samples of the runs it blended into.
+void recalibrate(const Capture& c, const BodyPlanes& planes, const WingSet& ws, double period,
+                 std::vector<GapRecord>& records) {
+  const WingContext left{c, planes, ws.thorax, ws.left, ws.right, period};
+  const WingContext right{c, planes, ws.thorax, ws.right, ws.left, period};
+  parallel_for(records.size(), 0, [&](std::size_t r) {
+    GapRecord& g = records[r];
+    if (!g.hidden.empty()) g.calibration = gap_calibration(g.wing == ws.left ? left : right, g.first, g.last, g.hidden, true);
+  });
+}
+
+// Distance (frames) from f in the run [first, last] of `wing` to the nearest measured sample.
+struct RunEdges {
+  long before = -1, after = -1;  // nearest measured frames outside the run (-1: none)
+  double distance(std::size_t f) const {
+    double d = std::numeric_limits<double>::infinity();
+    if (before >= 0) d = std::min(d, double(long(f) - before));
+    if (after >= 0) d = std::min(d, double(after - long(f)));
+    return d;
+  }
+};
+RunEdges run_edges(const Capture& c, std::size_t wing, std::size_t first, std::size_t last) {
+  RunEdges e;
+  for (long f = long(first) - 1; f >= 0 && e.before < 0; --f)
+    if (measured(c, std::size_t(f), wing)) e.before = f;
+  for (std::size_t f = last + 1; f < c.n_frames() && e.after < 0; ++f)
+    if (measured(c, f, wing)) e.after = long(f);
+  return e;
+}
+
+// Every recorded run's filled samples get the estimate calibrated on the capture's own
+// cross-check (error_calibration.hpp); a run whose windows scored too few samples takes the
+// median RMS of the capture's runs. Without enough samples to fit, the estimates stay (a note).
+void apply_error_model(Capture& c, const std::vector<GapRecord>& records, FillReport& report) {
+  std::vector<const GapCalibration*> calibrations;
+  std::vector<std::size_t> lengths;
+  std::vector<double> rms;
+  for (const GapRecord& r : records) {
+    calibrations.push_back(&r.calibration), lengths.push_back(r.last - r.first + 1);
+    if (std::isfinite(r.calibration.rms_mm())) rms.push_back(r.calibration.rms_mm());
+  }
+  const ErrorModel model = fit_error_model(calibrations, lengths);
+  if (!model.fitted || rms.empty()) {
+    if (!records.empty())
+      report.notes.push_back("too few measured windows beside the gaps to calibrate the estimated error on this "
+                             "capture: it comes from the synthetic-flight model");
+    return;
+  }
+  std::nth_element(rms.begin(), rms.begin() + std::ptrdiff_t(rms.size() / 2), rms.end());
+  const double median_rms = rms[rms.size() / 2];
+  c.metadata["fill.error_model"] =
+      fmt::format("scale {:.3f}, window-RMS exponent {:.1f}, distance exponent {:.1f}, {} hidden samples",
+                  std::exp(model.log_scale), model.rho_exponent, model.shape_exponent, model.n_samples);
+  parallel_for(records.size(), 0, [&](std::size_t i) {
+    const GapRecord& r = records[i];
+    const double own = r.calibration.rms_mm(), rho = std::isfinite(own) ? own : median_rms;
+    const RunEdges edges = run_edges(c, r.wing, r.first, r.last);
+    for (std::size_t f = r.first; f <= r.last; ++f)
+      if (c.fill(f, r.wing) == FillMethod::model)
+        c.set_error_mm(f, r.wing, calibrated_error_mm(model, rho, edges.distance(f), double(r.last - r.first + 1)));
+  });
 }
 
 }  // namespace
@@ -255,21 +345,25 @@ Expected<FillReport> model_fill(Capture& capture, const FillOptions& options, co
   else
     capture.metadata["fill.period_frames"] = fmt::format("{:.2f}", period);
   // Both wings' one-wing frames are mirrored from the other's measured samples only.
+  const bool hankel = config.hankel && !config.only && !std::getenv("XP_NO_HANKEL");
+  const RunPlan plan = plan_runs(capture, ws, hankel && hankel_applicable(capture.n_frames(), period));
   std::vector<GapRecord> records;
-  fill_one_wing(capture, planes, ws.thorax, ws.left, ws.right, period, config, records);
-  fill_one_wing(capture, planes, ws.thorax, ws.right, ws.left, period, config, records);
-  fill_both_missing(capture, planes, ws.thorax, ws.left, ws.right, period, config, records);
-  fill_both_missing(capture, planes, ws.thorax, ws.right, ws.left, period, config, records);
+  fill_one_wing(capture, planes, ws.thorax, ws.left, ws.right, period, config, plan, records);
+  fill_one_wing(capture, planes, ws.thorax, ws.right, ws.left, period, config, plan, records);
+  fill_both_missing(capture, planes, ws.thorax, ws.left, ws.right, period, config, plan, records);
+  fill_both_missing(capture, planes, ws.thorax, ws.right, ws.left, period, config, plan, records);
   fill_rest_by_spline(capture, ws.thorax, ws.left, period, options.extrapolate);
   fill_rest_by_spline(capture, ws.thorax, ws.right, period, options.extrapolate);
-  if (config.hankel && !config.only && !std::getenv("XP_NO_HANKEL")) {
-    const HankelReport hankel = apply_hankel_predictor(capture, planes, ws, period, records);
-    report.notes.insert(report.notes.end(), hankel.notes.begin(), hankel.notes.end());
-    if (hankel.used)
+  if (hankel) {
+    const HankelReport h = apply_hankel_predictor(capture, planes, ws, period, records);
+    report.notes.insert(report.notes.end(), h.notes.begin(), h.notes.end());
+    if (h.used)
       capture.metadata["fill.hankel"] = fmt::format("window {} frames, rank {}, cross-check rms {:.2f} mm, {} of {} gaps",
-                                                    hankel.window_frames, hankel.rank, hankel.cross_check_rms_mm,
-                                                    hankel.n_gaps_blended, records.size());
+                                                    h.window_frames, h.rank, h.cross_check_rms_mm, h.n_gaps_blended,
+                                                    records.size());
+    if (h.used) recalibrate(capture, planes, ws, period, records);
   }
+  if (!config.only) apply_error_model(capture, records, report);
   for (std::size_t m = 0; m < capture.n_markers(); ++m)
     if (m != ws.thorax) spline_fill_marker(capture, m, options.extrapolate);
   return report;

@@ -121,10 +121,10 @@ struct ThoraxBase {
   Eigen::Vector3d at(std::size_t f) const { return c.position(f, thorax); }
 };
 
-// The knots that decide a spline at the frames `at`: the span's known frames, 32 each side of `at`
-// (a knot's influence on a cubic spline decays by ~0.27 per knot, so farther ones change nothing
-// but the cost, as core's fill_gaps), and the span's first and last known frames. Empty with
-// fewer than two known frames.
+// The knots that decide a spline at the frames `at`: the span's known frames, 16 each side of `at`
+// (a knot's influence on a cubic spline decays by ~0.27 per knot, 0.27^16 ~ 1e-9 of the data's
+// scale: farther ones change nothing but the cost), and the span's first and last known frames.
+// Empty with fewer than two known frames.
 struct KnotWindow {
   std::vector<std::size_t> frames;
   double first_known = 0, last_known = 0;
@@ -138,7 +138,7 @@ KnotWindow knot_window(const FrameSpan& s, std::span<const std::size_t> at) {
   while (last_known > first_known && !s.known[last_known - 1]) --last_known;
   if (first_known == n || last_known - 1 == first_known) return w;  // fewer than two knots
   --last_known;
-  constexpr std::size_t k_window_knots = 32;
+  constexpr std::size_t k_window_knots = 16;
   std::size_t lo = at.front() - s.first, hi = at.back() - s.first;
   for (std::size_t k = 0; k < k_window_knots && lo > first_known; ++k)
     do --lo;

@@ -28,6 +28,8 @@ struct CrossCheckSpec {
   // Score only hidden frames where the other wing is measured (a one-wing gap); else every hidden
   // frame where the wing is (a gap where both wings are missing).
   bool needs_other_wing = true;
+  // The windows hidden: the first n of window_shifts (2: the nearest pair, -s and +s).
+  std::size_t n_windows = 4;
 };
 
 // The cross-check's windows: shifts (frames) of the gap [first, last] that are hidden in turn:

@@ -19,18 +19,24 @@
 #include <vector>
 
 #include <papilio/core/capture.hpp>
+#include <papilio/fill/error_calibration.hpp>
 #include <papilio/fill/gap_select.hpp>
 #include <papilio/fill/wing_predictors.hpp>
 
 namespace papilio::fill {
 
 // A run of frames [first, last] of marker `wing` filled by the local predictors, and its
-// cross-check's hidden samples (the local ensemble's predictions there).
+// cross-check's hidden samples (the local ensemble's predictions there; empty when the Hankel
+// predictor will not run) and their errors.
 struct GapRecord {
   std::size_t wing = 0;
   std::size_t first = 0, last = 0;
   std::vector<HiddenSample> hidden;
+  GapCalibration calibration;
 };
+
+// Whether apply_hankel_predictor would run on a capture of `n_frames` with this wingbeat period.
+bool hankel_applicable(std::size_t n_frames, double period_frames);
 
 struct HankelReport {
   bool used = false;
@@ -44,7 +50,8 @@ struct HankelReport {
 
 // Blends the Hankel prediction into every recorded gap of `capture`, which must hold the local
 // fill there (FillMethod::model) and the thorax everywhere it is present. `gaps` are of the
-// wings of `wings`; their hidden samples are consumed.
+// wings of `wings`; the predictions of the hidden samples of a gap that takes a weight become the
+// blend's, as its fill (their calibration is left to the caller).
 HankelReport apply_hankel_predictor(Capture& capture, const BodyPlanes& planes, const WingSet& wings,
                                     double period_frames, std::vector<GapRecord>& gaps);
 

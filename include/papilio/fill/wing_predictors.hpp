@@ -91,6 +91,7 @@ struct WingContext {
   WingPredictor default_predictor() const {
     return roll_is_piecewise_linear ? WingPredictor::mirror_two_line : WingPredictor::mirror_residual;
   }
+
 };
 
 // Frames [first, last] the predictors look at; known[f - first]: the wing's sample at f may be used
