@@ -49,6 +49,16 @@ Expected<io::ReadOptions> to_read_options(const InputOptions& options) {
   return read;
 }
 
+void add_number_options(CLI::App* sub, io::NumberFormat& numbers) {
+  sub->add_option("--decimals", numbers.decimals,
+                  "text outputs: positions and error estimates rounded to N decimals of a mm (0.001 mm, QTM's "
+                  "resolution, by default)")
+      ->type_name("N")
+      ->check(CLI::Range(0, 9))
+      ->capture_default_str();
+  sub->add_flag("--exact", numbers.exact, "text outputs: every number in its shortest form that reads back bit-identical");
+}
+
 void print_warnings(const std::vector<std::string>& warnings) {
   for (const std::string& w : warnings) std::cerr << "papilio: warning: " << w << '\n';
 }

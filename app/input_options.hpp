@@ -29,6 +29,10 @@ void add_input_options(CLI::App* sub, InputOptions& options);
 // format; bad_data / io for the map file).
 Expected<io::ReadOptions> to_read_options(const InputOptions& options);
 
+// Adds --decimals N (text outputs: positions and error estimates rounded to N decimals of a mm,
+// default 3) and --exact (the shortest form that reads back bit-identical) writing to `numbers`.
+void add_number_options(CLI::App* sub, io::NumberFormat& numbers);
+
 // Prints a capture's warnings on stderr, one "papilio: warning: ..." line each.
 void print_warnings(const std::vector<std::string>& warnings);
 

@@ -28,7 +28,7 @@ papilio::Capture big_capture(std::size_t n_frames) {
 
 template <class Format, class Parse>
 void run(benchmark::State& state, Format format, Parse parse) {
-  const std::string text = *format(big_capture(200000));
+  const std::string text = *format(big_capture(200000), papilio::io::k_exact_numbers);  // the longest text
   for (auto _ : state) {
     auto c = parse(text, "bench", std::nullopt);
     benchmark::DoNotOptimize(c);
@@ -41,11 +41,13 @@ void BM_parse_trc(benchmark::State& state) { run(state, papilio::io::format_trc,
 void BM_parse_papilio_csv(benchmark::State& state) {
   run(state, papilio::io::format_papilio_csv, papilio::io::parse_papilio_csv);
 }
+// Formatting at the default 0.001 mm (state.range(0) = 0) or exact (1).
 void BM_format_txt(benchmark::State& state) {
   const papilio::Capture c = big_capture(200000);
+  const papilio::io::NumberFormat numbers{3, state.range(0) == 1};
   std::size_t bytes = 0;
   for (auto _ : state) {
-    auto text = papilio::io::format_txt(c);
+    auto text = papilio::io::format_txt(c, numbers);
     bytes = text->size();
     benchmark::DoNotOptimize(text);
   }
@@ -55,6 +57,6 @@ void BM_format_txt(benchmark::State& state) {
 BENCHMARK(BM_parse_txt)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_parse_trc)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_parse_papilio_csv)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_format_txt)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_format_txt)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 }  // namespace

@@ -29,6 +29,7 @@ struct ProcessArgs {
   bool timings = false;
   bool extrapolate = false;
   InputOptions input_options;
+  io::NumberFormat numbers;
 };
 
 // Defaults, then --params FILE, then the explicit flags.
@@ -59,7 +60,7 @@ Status run_process(const ProcessArgs& args) {
   print_warnings(capture.warnings);
   PAPILIO_TRY(const pipeline::ProcessResult result, pipeline::process(std::move(capture), options));
   const auto write_start = std::chrono::steady_clock::now();
-  PAPILIO_CHECK(io::write_capture(args.output, result.capture));
+  PAPILIO_CHECK(io::write_capture(args.output, result.capture, io::WriteOptions{std::nullopt, args.numbers}));
   if (args.timings)
     std::cerr << nlohmann::json{{"read_s", read_s}, {"fill_s", result.seconds.fill_s},
                                 {"smooth_s", result.seconds.smooth_s}, {"write_s", pipeline::seconds_since(write_start)}}.dump()
@@ -99,6 +100,7 @@ void add_process(CLI::App& app, Action& action) {
   sub->add_option("--json", args->json_out, "also write the summary as JSON to OUT ('-' = stdout only)")
       ->type_name("OUT");
   add_input_options(sub, args->input_options);
+  add_number_options(sub, args->numbers);
   on_select(sub, action, [args] { return run_process(*args); });
 }
 

@@ -11,6 +11,7 @@
 #include <papilio/synth/synth.hpp>
 
 #include "command.hpp"
+#include "input_options.hpp"
 
 namespace papilio::cli {
 namespace {
@@ -21,6 +22,7 @@ struct SynthArgs {
   std::string output;
   std::string asymmetry = "mild";
   synth::SynthOptions options;
+  io::NumberFormat numbers;  // of the observed capture; the truth is written exact
 };
 
 // out.txt -> out.truth.txt; out -> out.truth.
@@ -48,8 +50,8 @@ Status run_synth(SynthArgs a) {
   PAPILIO_CHECK(check_format_holds(a));
   PAPILIO_TRY(const synth::SynthResult result, synth::generate(a.options));
   const fs::path output = a.output, truth = truth_path(output);
-  PAPILIO_CHECK(io::write_capture(truth, result.truth));
-  if (Status written = io::write_capture(output, result.observed); !written) {
+  PAPILIO_CHECK(io::write_capture(truth, result.truth, io::WriteOptions{std::nullopt, io::k_exact_numbers}));
+  if (Status written = io::write_capture(output, result.observed, io::WriteOptions{std::nullopt, a.numbers}); !written) {
     std::error_code ignored;
     fs::remove(truth, ignored);  // no truth without its capture
     return written;
@@ -83,6 +85,7 @@ void add_synth(CLI::App& app, Action& action) {
       ->capture_default_str();
   sub->add_option("--flap-frequency-hz", o.flap_frequency_hz, "Flapping frequency, used exactly")
       ->capture_default_str();
+  add_number_options(sub, args->numbers);
   on_select(sub, action, [args] { return run_synth(*args); });
 }
 

@@ -156,9 +156,14 @@ Status ReadOptions::validate() const {
   return {};
 }
 
+Status NumberFormat::validate() const {
+  if (decimals < 0 || decimals > 9) return usage_error("--decimals must be 0..9 (got " + std::to_string(decimals) + ")");
+  return {};
+}
+
 Status WriteOptions::validate() const {
   if (format && !find_format(detail::lower(*format))) return usage_error("--format " + *format + ": unknown format");
-  return {};
+  return numbers.validate();
 }
 
 fs::path fill_sidecar_path(const fs::path& path) {
@@ -189,14 +194,16 @@ Expected<Capture> read_capture(const fs::path& path, const ReadOptions& options)
 namespace {
 
 // Writes through the format's streaming writer, or its whole bytes; nothing is left on failure.
-Status write_streamed(const fs::path& path, const Capture& capture, const FormatEntry& format) {
+Status write_streamed(const fs::path& path, const Capture& capture, const FormatEntry& format,
+                      const NumberFormat& numbers) {
   if (!format.write) {
-    auto content = format.format(capture);
+    auto content = format.format(capture, numbers);
     if (!content) return bad_data(path.string() + ": " + content.error().message);
     return write_file_atomic(path, *content);
   }
   PAPILIO_TRY(AtomicFile file, AtomicFile::create(path));
-  const Status written = format.write(capture, [&file](std::string_view bytes) { return file.write(bytes); });
+  const Status written =
+      format.write(capture, [&file](std::string_view bytes) { return file.write(bytes); }, numbers);
   if (!written && written.error().code == ErrorCode::bad_data) return bad_data(path.string() + ": " + written.error().message);
   PAPILIO_CHECK(written);
   return file.commit();
@@ -211,12 +218,13 @@ Status write_capture(const fs::path& path, const Capture& capture, const WriteOp
                                                  : is_stdout   ? std::optional<std::string>("txt")
                                                                : std::nullopt;
   PAPILIO_TRY(const FormatEntry* format, choose_writer(path.string(), extension_of(path), format_name));
-  PAPILIO_CHECK(write_streamed(path, capture, *format));
+  PAPILIO_CHECK(write_streamed(path, capture, *format, options.numbers));
   if (format->has_inline_fill || is_stdout) return {};
   const fs::path sidecar = fill_sidecar_path(path);
   if (!fill_record_is_trivial(capture)) {
     PAPILIO_TRY(AtomicFile file, AtomicFile::create(sidecar));
-    PAPILIO_CHECK(write_fill_sidecar(capture, [&file](std::string_view bytes) { return file.write(bytes); }));
+    PAPILIO_CHECK(
+        write_fill_sidecar(capture, [&file](std::string_view bytes) { return file.write(bytes); }, options.numbers));
     return file.commit();
   }
   std::error_code ec;

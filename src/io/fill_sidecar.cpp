@@ -71,7 +71,7 @@ bool fill_record_is_trivial(const Capture& capture) {
   return true;
 }
 
-Status write_fill_sidecar(const Capture& capture, const ChunkSink& sink) {
+Status write_fill_sidecar(const Capture& capture, const ChunkSink& sink, const NumberFormat& numbers) {
   std::string head = "# papilio fill record: per frame (0-based) and marker, how the sample was made and its "
                      "estimated error in mm (nan = not estimated)\nframe";
   for (const Marker& marker : capture.markers()) head += fmt::format("\t{}_fill\t{}_error_mm", marker.name, marker.name);
@@ -88,7 +88,7 @@ Status write_fill_sidecar(const Capture& capture, const ChunkSink& sink) {
         *p++ = '\t';
         p = std::copy(how.begin(), how.end(), p);
         *p++ = '\t';
-        p = detail::write_shortest(p, float(capture.error_mm(f, m)));
+        p = detail::write_number(p, float(capture.error_mm(f, m)), numbers);
       }
       *p++ = '\n';
     }
@@ -97,12 +97,12 @@ Status write_fill_sidecar(const Capture& capture, const ChunkSink& sink) {
   return detail::write_blocks(capture.n_frames(), 1 << 15, rows, sink);
 }
 
-std::string format_fill_sidecar(const Capture& capture) {
+std::string format_fill_sidecar(const Capture& capture, const NumberFormat& numbers) {
   std::string out;
   (void)write_fill_sidecar(capture, [&out](std::string_view bytes) -> Status {
     out += bytes;
     return {};
-  });
+  }, numbers);
   return out;
 }
 

@@ -15,6 +15,9 @@
 namespace papilio::io {
 namespace {
 
+// C3D stores floats: it has no text precision.
+Expected<std::string> encode_c3d_file(const Capture& capture, const NumberFormat&) { return encode_c3d(capture); }
+
 // One row per format. The first row with an extension is that extension's writer.
 const std::array<FormatEntry, 6> k_formats{{
     {"txt", "txt", "dataset text (9 columns: thorax, right wing, left wing)", nullptr, &parse_txt, &format_txt,
@@ -26,7 +29,7 @@ const std::array<FormatEntry, 6> k_formats{{
     {"vicon", "csv", "Vicon Nexus CSV (first line 'Trajectories')", &looks_like_vicon_csv, &parse_vicon_csv,
      &format_vicon_csv, false},
     {"trc", "trc", "TRC (first line 'PathFileType 4 ...')", &looks_like_trc, &parse_trc, &format_trc, false},
-    {"c3d", "c3d", "C3D (binary motion capture, c3d.org)", &sniff_c3d, &parse_c3d_file, &encode_c3d, true},
+    {"c3d", "c3d", "C3D (binary motion capture, c3d.org)", &sniff_c3d, &parse_c3d_file, &encode_c3d_file, true},
 }};
 
 std::string expected_list(std::string_view extension) {

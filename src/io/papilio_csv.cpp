@@ -123,7 +123,7 @@ Expected<Capture> parse_papilio_csv(std::string_view text, const std::string& so
   return capture;
 }
 
-Expected<std::string> format_papilio_csv(const Capture& capture) {
+Expected<std::string> format_papilio_csv(const Capture& capture, const NumberFormat& numbers) {
   fmt::memory_buffer out;
   auto it = std::back_inserter(out);
   out.append(std::string_view("frame,time"));
@@ -138,10 +138,10 @@ Expected<std::string> format_papilio_csv(const Capture& capture) {
     for (std::size_t m = 0; m < capture.n_markers(); ++m) {
       for (int axis = 0; axis < 3; ++axis) {
         out.push_back(',');
-        detail::append_number(out, capture.series(m, axis)[f], "");
+        detail::append_number(out, capture.series(m, axis)[f], numbers, "");
       }
       fmt::format_to(it, ",{},", to_string(capture.fill(f, m)));
-      detail::append_number(out, capture.error_mm(f, m), "");
+      detail::append_number(out, float(capture.error_mm(f, m)), numbers, "");
     }
     out.push_back('\n');
   }

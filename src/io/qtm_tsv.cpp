@@ -160,7 +160,7 @@ Expected<Capture> parse_qtm_tsv(std::string_view text, const std::string& source
   return capture;
 }
 
-Expected<std::string> format_qtm_tsv(const Capture& capture) {
+Expected<std::string> format_qtm_tsv(const Capture& capture, const NumberFormat& numbers) {
   fmt::memory_buffer out;
   auto it = std::back_inserter(out);
   fmt::format_to(it, "NO_OF_FRAMES\t{}\nNO_OF_CAMERAS\t0\nNO_OF_MARKERS\t{}\nFREQUENCY\t{}\nNO_OF_ANALOG\t0\n",
@@ -170,7 +170,7 @@ Expected<std::string> format_qtm_tsv(const Capture& capture) {
   fmt::format_to(it, "\nFrame\tTime");
   for (const Marker& m : capture.markers()) fmt::format_to(it, "\t{0} X\t{0} Y\t{0} Z", m.name);
   out.push_back('\n');
-  detail::append_tab_rows(out, capture);
+  detail::append_tab_rows(out, capture, numbers);
   return detail::to_string(out);
 }
 

@@ -169,7 +169,7 @@ Expected<Capture> parse_trc(std::string_view text, const std::string& source, st
   return capture;
 }
 
-Expected<std::string> format_trc(const Capture& capture) {
+Expected<std::string> format_trc(const Capture& capture, const NumberFormat& numbers) {
   fmt::memory_buffer out;
   auto it = std::back_inserter(out);
   const std::size_t n = capture.n_frames();
@@ -185,7 +185,7 @@ Expected<std::string> format_trc(const Capture& capture) {
   out.append(std::string_view("\n\t"));
   for (std::size_t m = 1; m <= capture.n_markers(); ++m) fmt::format_to(it, "\tX{0}\tY{0}\tZ{0}", m);
   out.append(std::string_view("\n\n"));
-  detail::append_tab_rows(out, capture);
+  detail::append_tab_rows(out, capture, numbers);
   return detail::to_string(out);
 }
 

@@ -125,9 +125,9 @@ Expected<std::array<std::size_t, 3>> txt_markers(const Capture& capture) {
   return index;
 }
 
-// Frames [first, last) as tab-separated rows of 9 shortest round-trip numbers.
-void format_rows(const Capture& capture, const std::array<std::size_t, 3>& index, std::size_t first,
-                 std::size_t last, std::string& out) {
+// Frames [first, last) as tab-separated rows of 9 numbers.
+void format_rows(const Capture& capture, const std::array<std::size_t, 3>& index, const NumberFormat& numbers,
+                 std::size_t first, std::size_t last, std::string& out) {
   std::array<const double*, 9> columns{};
   for (std::size_t c = 0; c < 9; ++c) columns[c] = capture.series(index[c / 3], int(c % 3)).data();
   constexpr std::size_t k_row_bytes = 9 * 33;
@@ -136,7 +136,7 @@ void format_rows(const Capture& capture, const std::array<std::size_t, 3>& index
   char* p = out.data() + used;
   for (std::size_t f = first; f < last; ++f) {
     for (std::size_t c = 0; c < 9; ++c) {
-      p = detail::write_shortest(p, columns[c][f]);
+      p = detail::write_number(p, columns[c][f], numbers);
       *p++ = c == 8 ? '\n' : '\t';
     }
   }
@@ -158,7 +158,7 @@ Expected<Capture> read_txt_file(const std::filesystem::path& path, const std::st
   return capture;
 }
 
-Status write_txt(const Capture& capture, const ChunkSink& sink) {
+Status write_txt(const Capture& capture, const ChunkSink& sink, const NumberFormat& numbers) {
   PAPILIO_TRY(const auto index, txt_markers(capture));
   std::string head = "# papilio txt: thorax, right wing, left wing x y z in mm; nan = missing\n";
   head += fmt::format("# rate_hz: {}\n", capture.rate_hz());
@@ -168,16 +168,16 @@ Status write_txt(const Capture& capture, const ChunkSink& sink) {
   constexpr std::size_t k_frames_per_block = 1 << 15;
   return detail::write_blocks(
       capture.n_frames(), k_frames_per_block,
-      [&](std::size_t first, std::size_t last, std::string& out) { format_rows(capture, index, first, last, out); },
+      [&](std::size_t first, std::size_t last, std::string& out) { format_rows(capture, index, numbers, first, last, out); },
       sink);
 }
 
-Expected<std::string> format_txt(const Capture& capture) {
+Expected<std::string> format_txt(const Capture& capture, const NumberFormat& numbers) {
   std::string out;
   PAPILIO_CHECK(write_txt(capture, [&out](std::string_view bytes) -> Status {
     out += bytes;
     return {};
-  }));
+  }, numbers));
   return out;
 }
 

@@ -101,7 +101,7 @@ Expected<Capture> parse_vicon_csv(std::string_view text, const std::string& sour
   return capture;
 }
 
-Expected<std::string> format_vicon_csv(const Capture& capture) {
+Expected<std::string> format_vicon_csv(const Capture& capture, const NumberFormat& numbers) {
   fmt::memory_buffer out;
   auto it = std::back_inserter(out);
   const std::string padding(3 * capture.n_markers() + 1, ',');
@@ -121,7 +121,7 @@ Expected<std::string> format_vicon_csv(const Capture& capture) {
     for (std::size_t m = 0; m < capture.n_markers(); ++m)
       for (int axis = 0; axis < 3; ++axis) {
         out.push_back(',');
-        detail::append_number(out, capture.series(m, axis)[f], "");
+        detail::append_number(out, capture.series(m, axis)[f], numbers, "");
       }
     out.push_back('\n');
   }

@@ -35,7 +35,7 @@ inline void exercise_capture(const Capture& capture, const io::FormatEntry& form
   const io::CaptureSummary summary = io::summarize(capture);
   (void)io::to_text(summary);
   (void)io::to_json(summary).dump(2, ' ', false, nlohmann::json::error_handler_t::replace);
-  if (auto written = format.format(capture)) (void)written->size();
+  if (auto written = format.format(capture, io::NumberFormat{})) (void)written->size();
 }
 
 enum class Outcome {

@@ -8,6 +8,7 @@
 
 #include <papilio/core/capture.hpp>
 #include <papilio/core/expected.hpp>
+#include <papilio/io/number_format.hpp>
 
 namespace papilio::io {
 
@@ -45,6 +46,7 @@ Expected<Capture> read_capture(const std::filesystem::path& path, const ReadOpti
 
 struct WriteOptions {
   std::optional<std::string> format;  // else by the extension of the path
+  NumberFormat numbers;               // text formats and the sidecar: 0.001 mm unless exact
   Status validate() const;
 };
 

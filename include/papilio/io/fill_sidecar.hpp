@@ -9,6 +9,7 @@
 
 #include <papilio/core/capture.hpp>
 #include <papilio/core/expected.hpp>
+#include <papilio/io/number_format.hpp>
 #include <papilio/io/format_registry.hpp>
 
 namespace papilio::io {
@@ -17,9 +18,9 @@ namespace papilio::io {
 // NaN) and no error is estimated: then no sidecar is needed.
 bool fill_record_is_trivial(const Capture& capture);
 
-std::string format_fill_sidecar(const Capture& capture);
+std::string format_fill_sidecar(const Capture& capture, const NumberFormat& numbers = {});
 // The same through `sink`, in blocks (bounded memory for long captures).
-Status write_fill_sidecar(const Capture& capture, const ChunkSink& sink);
+Status write_fill_sidecar(const Capture& capture, const ChunkSink& sink, const NumberFormat& numbers = {});
 
 // Applies a sidecar to `capture`, matching columns to markers by name. Fails (bad_data) naming
 // `source` and the line on malformed content. A frame-count mismatch or an unknown marker name is

@@ -11,6 +11,7 @@
 
 #include <papilio/core/capture.hpp>
 #include <papilio/core/expected.hpp>
+#include <papilio/io/number_format.hpp>
 
 namespace papilio::io {
 
@@ -22,12 +23,13 @@ using ParseFn = Expected<Capture> (*)(std::string_view bytes, const std::string&
 // contract as ParseFn. nullptr: read_capture reads the bytes and calls parse.
 using ReadPathFn = Expected<Capture> (*)(const std::filesystem::path& path, const std::string& source,
                                          std::optional<double> rate_hz);
-// Produces a whole file's bytes; fails (bad_data) when the format cannot hold the capture.
-using FormatFn = Expected<std::string> (*)(const Capture& capture);
+// Produces a whole file's bytes, numbers as `numbers` says (text formats); fails (bad_data) when
+// the format cannot hold the capture.
+using FormatFn = Expected<std::string> (*)(const Capture& capture, const NumberFormat& numbers);
 // Receives the bytes of an output file in order; a failure (io) stops the writing.
 using ChunkSink = std::function<Status(std::string_view bytes)>;
 // Writes a file's bytes through `sink` in pieces (same result as FormatFn, in bounded memory).
-using WriteFn = Status (*)(const Capture& capture, const ChunkSink& sink);
+using WriteFn = Status (*)(const Capture& capture, const ChunkSink& sink, const NumberFormat& numbers);
 // True when the start of a file (its first bytes) looks like this format.
 using SniffFn = bool (*)(std::string_view head);
 

@@ -9,6 +9,7 @@
 
 #include <papilio/core/capture.hpp>
 #include <papilio/core/expected.hpp>
+#include <papilio/io/number_format.hpp>
 
 namespace papilio::io {
 
@@ -21,6 +22,6 @@ bool looks_like_papilio_csv(std::string_view head);
 Expected<Capture> parse_papilio_csv(std::string_view text, const std::string& source,
                                     std::optional<double> rate_hz = std::nullopt);
 
-Expected<std::string> format_papilio_csv(const Capture& capture);
+Expected<std::string> format_papilio_csv(const Capture& capture, const NumberFormat& numbers = {});
 
 }  // namespace papilio::io

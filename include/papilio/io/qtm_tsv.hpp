@@ -12,6 +12,7 @@
 
 #include <papilio/core/capture.hpp>
 #include <papilio/core/expected.hpp>
+#include <papilio/io/number_format.hpp>
 
 namespace papilio::io {
 
@@ -25,6 +26,6 @@ Expected<Capture> parse_qtm_tsv(std::string_view text, const std::string& source
                                 std::optional<double> rate_hz = std::nullopt);
 
 // Header + column line + one row per frame (frame from 1, time in s); missing = empty fields.
-Expected<std::string> format_qtm_tsv(const Capture& capture);
+Expected<std::string> format_qtm_tsv(const Capture& capture, const NumberFormat& numbers = {});
 
 }  // namespace papilio::io

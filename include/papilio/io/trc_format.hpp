@@ -13,6 +13,7 @@
 
 #include <papilio/core/capture.hpp>
 #include <papilio/core/expected.hpp>
+#include <papilio/io/number_format.hpp>
 
 namespace papilio::io {
 
@@ -28,6 +29,6 @@ Expected<Capture> parse_trc(std::string_view text, const std::string& source,
                             std::optional<double> rate_hz = std::nullopt);
 
 // Tab-separated, Units mm, frames numbered from 1, time in s, blanks for missing.
-Expected<std::string> format_trc(const Capture& capture);
+Expected<std::string> format_trc(const Capture& capture, const NumberFormat& numbers = {});
 
 }  // namespace papilio::io

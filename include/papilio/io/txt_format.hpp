@@ -10,6 +10,7 @@
 
 #include <papilio/core/capture.hpp>
 #include <papilio/core/expected.hpp>
+#include <papilio/io/number_format.hpp>
 #include <papilio/io/format_registry.hpp>
 
 namespace papilio::io {
@@ -28,11 +29,11 @@ Expected<Capture> read_txt_file(const std::filesystem::path& path, const std::st
                                 std::optional<double> rate_hz = std::nullopt);
 
 // format_txt through `sink` in blocks of frames, formatted on several threads (same bytes).
-Status write_txt(const Capture& capture, const ChunkSink& sink);
+Status write_txt(const Capture& capture, const ChunkSink& sink, const NumberFormat& numbers = {});
 
-// Formats exactly 9 columns (shortest round-trip doubles, "nan" for missing) after '#' comment
+// Formats exactly 9 columns (numbers as `numbers` says: 0.001 mm by default, "nan" for missing) after '#' comment
 // lines with the rate and marker names. Fails (bad_data) unless the capture has exactly three
 // markers with the roles thorax, right_wing and left_wing.
-Expected<std::string> format_txt(const Capture& capture);
+Expected<std::string> format_txt(const Capture& capture, const NumberFormat& numbers = {});
 
 }  // namespace papilio::io

@@ -10,6 +10,7 @@
 
 #include <papilio/core/capture.hpp>
 #include <papilio/core/expected.hpp>
+#include <papilio/io/number_format.hpp>
 
 namespace papilio::io {
 
@@ -22,6 +23,6 @@ Expected<Capture> parse_vicon_csv(std::string_view text, const std::string& sour
                                   std::optional<double> rate_hz = std::nullopt);
 
 // Writes the Trajectories section (Sub Frame 0, units mm, blanks for missing).
-Expected<std::string> format_vicon_csv(const Capture& capture);
+Expected<std::string> format_vicon_csv(const Capture& capture, const NumberFormat& numbers = {});
 
 }  // namespace papilio::io

@@ -59,8 +59,6 @@ namespace {
 // libstdc++'s to_chars here (26 vs 67 ns per double, the digits included). It is fmt's internal
 // API, so it is used only with the fmt versions it was checked against (Debian 12 has 9.1);
 // another version falls back to std::to_chars, which gives the same round trip.
-#if FMT_VERSION >= 90000 && FMT_VERSION < 100000
-#define PAPILIO_HAVE_DRAGONBOX 1
 constexpr char k_digit_pairs[] =
     "00010203040506070809101112131415161718192021222324252627282930313233343536373839"
     "40414243444546474849505152535455565758596061626364656667686970717273747576777879"
@@ -82,6 +80,28 @@ char* write_digits_backward(std::uint64_t v, char* end) {
   }
   return end;
 }
+
+constexpr std::array<double, 10> k_powers_of_ten = {1, 10, 100, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9};
+constexpr double k_fixed_limit = 1e12;  // |value| * 10^decimals stays far below 2^63
+
+// `value` rounded to `decimals` decimals (|value| < k_fixed_limit).
+char* write_fixed(char* out, double value, int decimals) {
+  const double scaled = std::round(std::abs(value) * k_powers_of_ten[std::size_t(decimals)]);
+  auto units = std::uint64_t(scaled);
+  if (std::signbit(value) && units != 0) *out++ = '-';
+  char digits[32];
+  char* const end = digits + sizeof digits;
+  char* first = write_digits_backward(units, end);
+  while (end - first <= decimals) *--first = '0';  // at least one digit before the point
+  const char* const point = end - decimals;
+  out = std::copy(static_cast<const char*>(first), point, out);
+  if (decimals == 0) return out;
+  *out++ = '.';
+  return std::copy(point, static_cast<const char*>(end), out);
+}
+
+#if FMT_VERSION >= 90000 && FMT_VERSION < 100000
+#define PAPILIO_HAVE_DRAGONBOX 1
 
 // significand * 10^exponent as fixed notation when its leading digit is within 10^-5 .. 10^16,
 // else d.ddde[+-]XX.
@@ -136,6 +156,16 @@ char* write_shortest(char* out, double value, std::string_view nan_text) {
 char* write_shortest(char* out, float value, std::string_view nan_text) {
   if (std::isnan(value)) return std::copy(nan_text.begin(), nan_text.end(), out);
   return std::to_chars(out, out + 32, value).ptr;
+}
+
+char* write_number(char* out, double value, const NumberFormat& format, std::string_view nan_text) {
+  if (format.exact || !(std::abs(value) < k_fixed_limit)) return write_shortest(out, value, nan_text);
+  return write_fixed(out, value, format.decimals);
+}
+
+char* write_number(char* out, float value, const NumberFormat& format, std::string_view nan_text) {
+  if (format.exact || !(std::abs(value) < float(k_fixed_limit))) return write_shortest(out, value, nan_text);
+  return write_fixed(out, double(value), format.decimals);
 }
 
 }  // namespace papilio::io::detail

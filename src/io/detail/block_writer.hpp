@@ -9,6 +9,7 @@
 
 #include <papilio/core/expected.hpp>
 #include <papilio/io/format_registry.hpp>
+#include <papilio/io/number_format.hpp>
 
 namespace papilio::io::detail {
 
@@ -25,5 +26,13 @@ Status write_blocks(std::size_t n_frames, std::size_t frames_per_block, const Fo
 char* write_shortest(char* out, double value, std::string_view nan_text = "nan");
 // The same for a float (an error estimate): shortest form of the float itself ("13.1").
 char* write_shortest(char* out, float value, std::string_view nan_text = "nan");
+
+// Writes `value` as `format` says: rounded half away from zero to format.decimals decimals
+// ("-12.346", "0.000"; never "-0.000"), or its shortest exact form; NaN as `nan_text`. The one
+// number path of every text writer. `out` must have room for 32 characters; values beyond 1e12
+// in magnitude (never a position: readers refuse more than 1e9 mm) are written exactly.
+char* write_number(char* out, double value, const NumberFormat& format, std::string_view nan_text = "nan");
+// The same for an error estimate (a float): exact means the float's shortest form.
+char* write_number(char* out, float value, const NumberFormat& format, std::string_view nan_text = "nan");
 
 }  // namespace papilio::io::detail

@@ -134,6 +134,7 @@ TEST(CaptureIo, SharedFlightRoundTripsBitExactThroughEveryWriter) {
   for (const char* name : {"out.txt", "out.tsv", "out.csv", "out.trc", "out.vicon.csv"}) {
     TempDir dir;
     WriteOptions options;
+    options.numbers = k_exact_numbers;
     if (std::string(name) == "out.vicon.csv") options.format = "vicon";
     ASSERT_TRUE(write_capture(dir / name, *flight, options)) << name;
     const auto back = read_capture(dir / name);

@@ -37,7 +37,7 @@ TEST(FormatRegistry, EveryWriterRoundTripsThroughTheFileApi) {
   for (const char* ext : {"txt", "tsv", "csv", "trc"}) {
     TempDir dir;
     const auto path = dir / (std::string("out.") + ext);
-    ASSERT_TRUE(write_capture(path, c)) << ext;
+    ASSERT_TRUE(write_capture(path, c, WriteOptions{std::nullopt, k_exact_numbers})) << ext;
     const auto back = read_capture(path);
     ASSERT_TRUE(back) << ext << ": " << back.error().message;
     EXPECT_EQ(back->metadata.at("format"), ext);

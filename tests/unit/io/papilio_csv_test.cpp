@@ -12,7 +12,7 @@ TEST(PapilioCsv, RoundTripKeepsFillRecordAndErrorInline) {
   c.set_position(3, 1, c.position(3, 1), FillMethod::symmetry, 1.25);
   c.set_fill(4, 0, FillMethod::spline);
   c.clear(9, 2);
-  const auto text = format_papilio_csv(c);
+  const auto text = format_papilio_csv(c, k_exact_numbers);
   ASSERT_TRUE(text);
   EXPECT_EQ(text->rfind("frame,time,T_x,T_y,T_z,T_fill,T_error_mm,RW_x,RW_y,", 0), 0u);
   const auto back = parse_papilio_csv(*text, "x.csv");

@@ -62,7 +62,7 @@ TEST(QtmTsv, RoundTripKeepsValuesAndMissing) {
   Capture c = test::flapping_capture(30, 300.0);
   c.clear(2, 0);
   c.clear(7, 2);
-  const auto text = format_qtm_tsv(c);
+  const auto text = format_qtm_tsv(c, k_exact_numbers);
   ASSERT_TRUE(text);
   const auto back = parse_qtm_tsv(*text, "x.tsv");
   ASSERT_TRUE(back) << back.error().message;

@@ -124,7 +124,7 @@ TEST(TrcFormat, RoundTripKeepsValuesAndMissing) {
   Capture c = test::flapping_capture(25, 120.0);
   c.clear(0, 1);
   c.clear(24, 2);
-  const auto text = format_trc(c);
+  const auto text = format_trc(c, k_exact_numbers);
   ASSERT_TRUE(text);
   const auto back = parse_trc(*text, "x.trc");
   ASSERT_TRUE(back) << back.error().message;

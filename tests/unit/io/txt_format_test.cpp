@@ -68,7 +68,7 @@ TEST(TxtFormat, BadRateIsRejected) {
 TEST(TxtFormat, FormatRoundTripsExactly) {
   Capture c = test::flapping_capture(40, 250.0);
   c.clear(3, 1);
-  const auto text = format_txt(c);
+  const auto text = format_txt(c, k_exact_numbers);
   ASSERT_TRUE(text) << text.error().message;
   const auto back = parse_txt(*text, "x.txt");
   ASSERT_TRUE(back);

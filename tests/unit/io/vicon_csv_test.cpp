@@ -48,7 +48,7 @@ TEST(ViconCsv, RoundTripKeepsValuesAndMissing) {
   Capture c = test::flapping_capture(20, 100.0);
   c.marker(0).name = "Bfly:T";
   c.clear(5, 1);
-  const auto text = format_vicon_csv(c);
+  const auto text = format_vicon_csv(c, k_exact_numbers);
   ASSERT_TRUE(text);
   const auto back = parse_vicon_csv(*text, "v.csv");
   ASSERT_TRUE(back) << back.error().message;
