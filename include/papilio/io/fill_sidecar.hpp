@@ -1,9 +1,11 @@
 #pragma once
 // The fill-record sidecar PATH.fill.tsv written beside formats that cannot hold a fill record
-// (txt, QTM TSV, TRC, Vicon CSV). Tab separated; '#' comment lines; a header row
-// "frame<TAB><m>_fill<TAB><m>_error_mm..." per marker (m = marker name); then one row per frame:
+// (txt, QTM TSV, TRC, Vicon CSV). Tab separated; '#' comment lines (one is "# frames: N", the
+// capture's frame count); a header row "frame<TAB><m>_fill<TAB><m>_error_mm..." per marker
+// (m = marker name); then one row per frame that needs one (sidecar_row_needed), in frame order:
 // the 0-based frame index, per marker the FillMethod name (measured, missing, spline, symmetry, ...)
-// and the estimated error in mm (nan = not estimated).
+// and the estimated error in mm (nan = not estimated). A frame without a row has the record its
+// values imply: measured where present, missing where NaN, no estimate.
 #include <string>
 #include <string_view>
 
@@ -14,17 +16,25 @@
 
 namespace papilio::io {
 
-// True when every sample's record is implied by its value (measured where present, missing where
-// NaN) and no error is estimated: then no sidecar is needed.
+// True when the sample's record is implied by its value (measured where present, missing where
+// NaN) and no error is estimated.
+bool sample_record_is_implied(const Capture& capture, std::size_t frame, std::size_t marker);
+// Whether the sidecar writes a row for `frame`: some sample's record is not implied by its value.
+// Rows of frames where every marker is simply measured (or simply missing) are left out. The one
+// place that decides it (a per-sample record added later keeps its rows by extending it).
+bool sidecar_row_needed(const Capture& capture, std::size_t frame);
+// True when no frame needs a row: then no sidecar is written.
 bool fill_record_is_trivial(const Capture& capture);
 
 std::string format_fill_sidecar(const Capture& capture, const NumberFormat& numbers = {});
 // The same through `sink`, in blocks (bounded memory for long captures).
 Status write_fill_sidecar(const Capture& capture, const ChunkSink& sink, const NumberFormat& numbers = {});
 
-// Applies a sidecar to `capture`, matching columns to markers by name. Fails (bad_data) naming
-// `source` and the line on malformed content. A frame-count mismatch or an unknown marker name is
-// a warning (the sidecar, or that column, is ignored). A record that contradicts the data
+// Applies a sidecar to `capture`, matching columns to markers by name and rows to frames by their
+// frame column (sidecars with a row for every frame, as earlier versions wrote, read the same).
+// Fails (bad_data) naming `source` and the line on malformed content. A frame-count mismatch
+// ("# frames: N", a frame index beyond the capture, or frames out of order) or an unknown marker
+// name is a warning (the sidecar, or that column, is ignored). A record that contradicts the data
 // (filled but NaN) is corrected to `missing` with a warning.
 Status apply_fill_sidecar(std::string_view text, const std::string& source, Capture& capture);
 
