@@ -113,6 +113,7 @@ Capture Capture::slice(std::size_t first, std::size_t count) const {
   Capture out(count, m_markers, m_rate_hz);
   out.metadata = metadata;
   out.warnings = warnings;
+  out.clean = clean.slice(first, count);
   if (has_quality()) out.enable_quality();
   for (std::size_t m = 0; m < n_markers(); ++m) {
     for (std::size_t f = 0; f < count; ++f) {

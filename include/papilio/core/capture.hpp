@@ -11,6 +11,7 @@
 
 #include <Eigen/Core>
 
+#include <papilio/core/clean_record.hpp>
 #include <papilio/core/expected.hpp>
 #include <papilio/core/marker.hpp>
 
@@ -27,8 +28,8 @@ struct Event {
 // Positions in millimetres, NaN for a missing sample (all three coordinates NaN together).
 // Storage is series-major: each (marker, axis) coordinate is one contiguous run of n_frames doubles,
 // so filters and splines work on spans without copying. Every sample carries a FillMethod and an
-// estimated error in mm (NaN where none is known). C3D residuals and camera masks ride along when
-// the source had them (empty vectors otherwise).
+// estimated error in mm (NaN where none is known); the clean stage's changes ride in `clean`. C3D
+// residuals and camera masks ride along when the source had them (empty vectors otherwise).
 class Capture {
  public:
   Capture() = default;
@@ -85,6 +86,8 @@ class Capture {
   std::map<std::string, std::string> metadata;
   std::vector<std::string> warnings;
   std::vector<Event> events;
+  // What the clean stage changed, per sample, with the input's coordinates (empty until it runs).
+  CleanRecord clean;
 
   // A copy restricted to frames [first, first + count).
   Capture slice(std::size_t first, std::size_t count) const;
