@@ -9,6 +9,7 @@
 #include <fmt/core.h>
 
 #include "io/detail/c3d_bytes.hpp"
+#include "io/detail/c3d_clean.hpp"
 #include "io/detail/c3d_layout.hpp"
 #include "io/detail/c3d_papilio.hpp"
 #include "io/detail/c3d_parameters.hpp"
@@ -198,6 +199,7 @@ Capture read_capture(const C3dBytes& bytes, const detail::C3dHeader& header, con
   capture.events = group_events(params, warnings);
   if (capture.events.empty()) capture.events = header.events;
   info.has_papilio_group = detail::apply_papilio_group(params, capture, warnings);
+  detail::apply_clean_parameters(params, capture, warnings);
   info.n_invalid = stats.n_invalid;
   fill_info(params, layout, bytes.processor(), units, info);
   info.point_descriptions = params.string_list("POINT", "DESCRIPTIONS");

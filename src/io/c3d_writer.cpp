@@ -7,6 +7,7 @@
 #include <fmt/core.h>
 
 #include "io/detail/c3d_bytes.hpp"
+#include "io/detail/c3d_clean.hpp"
 #include "io/detail/c3d_papilio.hpp"
 #include "io/detail/c3d_parameters.hpp"
 
@@ -136,6 +137,7 @@ C3dParameterWriter build_parameters(const Capture& c, double scale, const std::v
   add_other_groups(w, c);
   add_event_group(w, c);
   detail::add_papilio_group(w, k_papilio, runs, c.metadata);
+  detail::add_clean_parameters(w, k_papilio, c);
   return w;
 }
 
@@ -199,8 +201,9 @@ Expected<std::string> encode_c3d(const Capture& capture) {
   const std::vector<detail::FillRun> runs = detail::fill_runs(capture);
   const std::size_t n_blocks = build_parameters(capture, scale, runs, 0).n_blocks();
   if (n_blocks > k_max_blocks)
-    return bad_data(fmt::format("the C3D parameter section would need {} blocks (at most {}): {} fill runs, {} points",
-                                n_blocks, k_max_blocks, runs.size(), capture.n_markers()));
+    return bad_data(fmt::format("the C3D parameter section would need {} blocks (at most {}): {} fill runs, {} "
+                                "cleaned samples, {} points",
+                                n_blocks, k_max_blocks, runs.size(), capture.clean.size(), capture.n_markers()));
   const std::size_t data_block = 2 + n_blocks;
   std::string out = header_block(capture, scale, data_block);
   out += build_parameters(capture, scale, runs, data_block).section();

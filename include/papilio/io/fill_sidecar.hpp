@@ -3,7 +3,10 @@
 // (txt, QTM TSV, TRC, Vicon CSV). Tab separated; '#' comment lines; a header row
 // "frame<TAB><m>_fill<TAB><m>_error_mm..." per marker (m = marker name); then one row per frame:
 // the 0-based frame index, per marker the FillMethod name (measured, missing, spline, symmetry, ...)
-// and the estimated error in mm (nan = not estimated).
+// and the estimated error in mm (nan = not estimated). When the clean stage changed anything, four
+// more columns per marker follow all the pairs: <m>_clean ("relabelled:LW", "rejected:spike",
+// "fragment:Unlabeled 3", empty when untouched) and <m>_raw_x, _raw_y, _raw_z (the input's
+// coordinates of a changed sample, empty otherwise). Readers ignore other trailing columns.
 #include <string>
 #include <string_view>
 
@@ -14,7 +17,7 @@
 namespace papilio::io {
 
 // True when every sample's record is implied by its value (measured where present, missing where
-// NaN) and no error is estimated: then no sidecar is needed.
+// NaN), no error is estimated and nothing was cleaned: then no sidecar is needed.
 bool fill_record_is_trivial(const Capture& capture);
 
 std::string format_fill_sidecar(const Capture& capture);

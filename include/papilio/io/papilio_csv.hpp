@@ -3,6 +3,9 @@
 // "frame,time,<m>_x,<m>_y,<m>_z,<m>_fill,<m>_error_mm,..." (five columns per marker m), then one
 // row per frame: 0-based frame, time in s, x y z in mm (empty = missing), the FillMethod name,
 // the estimated error in mm (empty = not estimated). The fill record is inline (no sidecar).
+// When the clean stage changed anything, four more columns follow each marker's five:
+// <m>_clean ("rejected:spike", empty = untouched) and <m>_raw_x, _raw_y, _raw_z (the input's
+// coordinates of a changed sample); the reader takes them where the header has them.
 #include <optional>
 #include <string>
 #include <string_view>

@@ -5,6 +5,8 @@
 
 #include <fmt/core.h>
 
+#include "io/detail/c3d_clean.hpp"
+
 namespace papilio::io::detail {
 namespace {
 
@@ -25,19 +27,6 @@ void append_marker_runs(const Capture& capture, std::size_t marker, std::vector<
     run.n_frames = f - run.first_frame;
     runs.push_back(run);
   }
-}
-
-std::string runs_parameter_name(std::size_t chunk) {
-  return chunk == 0 ? "FILL_RUNS" : "FILL_RUNS" + std::to_string(chunk + 1);
-}
-
-std::vector<double> all_run_values(const C3dParameters& params) {
-  std::vector<double> values;
-  for (std::size_t chunk = 0; params.find("PAPILIO", runs_parameter_name(chunk)); ++chunk) {
-    auto more = params.numbers("PAPILIO", runs_parameter_name(chunk));
-    values.insert(values.end(), more.begin(), more.end());
-  }
-  return values;
 }
 
 // Applies one run; false when it does not fit the capture or names an unknown method.
@@ -96,15 +85,11 @@ void add_papilio_group(C3dParameterWriter& writer, int group_id, const std::vect
   std::vector<std::string> names;
   for (int code = 0; code < k_fill_method_count; ++code) names.emplace_back(to_string(FillMethod(code)));
   writer.add_strings(group_id, "FILL_NAMES", "fill method name of each code", names);
-  for (std::size_t chunk = 0; chunk * k_runs_per_parameter < runs.size() || chunk == 0; ++chunk) {
-    std::vector<float> values;
-    const std::size_t end = std::min(runs.size(), (chunk + 1) * k_runs_per_parameter);
-    for (std::size_t i = chunk * k_runs_per_parameter; i < end; ++i)
-      for (std::size_t v : {runs[i].marker + 1, runs[i].first_frame + 1, runs[i].n_frames, std::size_t(runs[i].method)})
-        values.push_back(float(v));
-    writer.add_float(group_id, runs_parameter_name(chunk), "point, first frame, frames, fill code of filled runs",
-                     values, {4, values.size() / 4});
-  }
+  std::vector<float> values;
+  for (const FillRun& run : runs)
+    for (std::size_t v : {run.marker + 1, run.first_frame + 1, run.n_frames, std::size_t(run.method)})
+      values.push_back(float(v));
+  add_chunked_floats(writer, group_id, "FILL_RUNS", "point, first frame, frames, fill code of filled runs", values, 4);
   const std::vector<std::string> entries = metadata_entries(metadata);
   if (!entries.empty()) writer.add_strings(group_id, "METADATA", "key=value provenance", entries);
 }
@@ -112,7 +97,7 @@ void add_papilio_group(C3dParameterWriter& writer, int group_id, const std::vect
 bool apply_papilio_group(const C3dParameters& params, Capture& capture, std::vector<std::string>& warnings) {
   if (!params.has_group("PAPILIO")) return false;
   restore_metadata(params, capture);
-  const std::vector<double> values = all_run_values(params);
+  const std::vector<double> values = chunked_numbers(params, "PAPILIO", "FILL_RUNS");
   std::size_t n_bad = 0;
   for (std::size_t i = 0; i + 4 <= values.size(); i += 4) n_bad += apply_run(&values[i], capture) ? 0 : 1;
   if (n_bad > 0)
