@@ -1,7 +1,7 @@
 # One static library, libpapilio.a, built from one folder per pipeline stage. A new .cpp in a stage
 # folder is picked up without editing this file. Which stage may include which is written in
 # ARCHITECTURE.md and checked by the test `architecture.include_rules`.
-set(PAPILIO_STAGES core io fill smooth tune analyze report synth pipeline)
+set(PAPILIO_STAGES core io clean fill smooth tune analyze report synth pipeline)
 set(papilio_sources "")
 foreach(stage IN LISTS PAPILIO_STAGES)
   file(GLOB_RECURSE stage_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${stage}/*.cpp)

@@ -17,11 +17,12 @@ const std::map<std::string, std::set<std::string>> k_allowed = {
     {"io", {"core", "io"}},
     {"smooth", {"core", "smooth"}},
     {"fill", {"core", "fill"}},
+    {"clean", {"core", "clean"}},
     {"synth", {"core", "synth"}},
     {"analyze", {"core", "analyze"}},
-    {"tune", {"core", "fill", "smooth", "tune"}},
+    {"tune", {"core", "clean", "fill", "smooth", "tune"}},
     {"report", {"core", "analyze", "report"}},
-    {"pipeline", {"core", "io", "smooth", "fill", "synth", "analyze", "tune", "report", "pipeline"}},
+    {"pipeline", {"core", "io", "clean", "smooth", "fill", "synth", "analyze", "tune", "report", "pipeline"}},
 };
 
 std::vector<std::string> violations_in(const fs::path& file, const std::set<std::string>& allowed) {
