@@ -18,6 +18,7 @@ using Registrar = void (*)(CLI::App& app, Action& action);
 
 void add_synth(CLI::App& app, Action& action);
 void add_process(CLI::App& app, Action& action);
+void add_clean(CLI::App& app, Action& action);
 void add_demo(CLI::App& app, Action& action);
 void add_inspect(CLI::App& app, Action& action);
 void add_analyze(CLI::App& app, Action& action);

@@ -16,6 +16,7 @@ const std::vector<papilio::cli::Registrar> k_commands = {
     papilio::cli::add_demo,
     papilio::cli::add_synth,
     papilio::cli::add_inspect,
+    papilio::cli::add_clean,
     papilio::cli::add_process,
     papilio::cli::add_analyze,
     papilio::cli::add_bench_fill,

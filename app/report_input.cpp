@@ -11,6 +11,7 @@ void add_report_input(CLI::App* sub, ReportInput& options, bool with_raw) {
                 "fill and smooth IN first (the paper's defaults, as `papilio process`); IN is then the raw capture");
   if (with_raw)
     sub->add_option("--raw", options.raw_path, "the capture before the fill, drawn against IN")->type_name("RAW");
+  add_clean_options(sub, options.clean, true);
   add_input_options(sub, options.input_options);
 }
 
@@ -28,7 +29,10 @@ Expected<LoadedCaptures> load_report_input(const ReportInput& options) {
     return out;
   }
   if (!out.raw) out.raw = input;
-  PAPILIO_TRY(pipeline::ProcessResult result, pipeline::process(std::move(input), pipeline::ProcessOptions{}));
+  pipeline::ProcessOptions process_options;
+  process_options.clean = to_clean_options(options.clean);
+  process_options.clean_enabled = !options.clean.no_clean;
+  PAPILIO_TRY(pipeline::ProcessResult result, pipeline::process(std::move(input), process_options));
   print_warnings(result.notes);
   out.processed = std::move(result.capture);
   return out;

@@ -9,6 +9,7 @@
 
 #include <papilio/core/capture.hpp>
 
+#include "clean_options.hpp"
 #include "input_options.hpp"
 
 namespace papilio::cli {
@@ -17,6 +18,7 @@ struct ReportInput {
   std::string input;
   std::optional<std::string> raw_path;
   bool process = false;
+  CleanArgs clean;  // with --process: the clean stage runs first unless --no-clean
   InputOptions input_options;
 };
 

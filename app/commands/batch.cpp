@@ -14,6 +14,7 @@
 #include <papilio/pipeline/batch.hpp>
 
 #include "command.hpp"
+#include "clean_options.hpp"
 #include "input_options.hpp"
 
 namespace papilio::cli {
@@ -25,6 +26,7 @@ struct BatchArgs {
   std::size_t jobs = 0;
   std::optional<std::string> params;
   bool report = false, force = false;
+  CleanArgs clean;
   InputOptions input_options;
 };
 
@@ -57,6 +59,8 @@ Expected<pipeline::BatchOptions> batch_options(const BatchArgs& args) {
     PAPILIO_TRY(options.process, pipeline::load_params(*args.params));
     options.params = *args.params;
   }
+  options.process.clean = to_clean_options(args.clean);
+  if (args.clean.no_clean) options.process.clean_enabled = false;
   PAPILIO_TRY(options.read, to_read_options(args.input_options));
   options.out_dir = args.out_dir;
   options.jobs = args.jobs;
@@ -88,6 +92,7 @@ void add_batch(CLI::App& app, Action& action) {
       ->type_name("FILE");
   sub->add_flag("--report", args->report, "also write an HTML report per flight");
   sub->add_flag("--force", args->force, "redo files whose outputs are newer than their inputs");
+  add_clean_options(sub, args->clean, true);
   add_input_options(sub, args->input_options);
   on_select(sub, action, [args] { return run_batch_command(*args); });
 }

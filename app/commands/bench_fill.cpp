@@ -6,6 +6,7 @@
 #include <papilio/core/atomic_file.hpp>
 #include <papilio/core/json_text.hpp>
 #include <papilio/fill/registry.hpp>
+#include <papilio/pipeline/bench_faults.hpp>
 #include <papilio/pipeline/bench_fill.hpp>
 
 #include "command.hpp"
@@ -49,12 +50,41 @@ Expected<tune::BenchOptions> bench_options(const BenchArgs& a) {
   return o;
 }
 
-Status run_bench_fill(const BenchArgs& args) {
-  PAPILIO_TRY(const tune::BenchOptions options, bench_options(args));
-  PAPILIO_TRY(const io::ReadOptions read, to_read_options(args.input_options));
+Status check_outputs(const BenchArgs& args) {
   for (const auto* out : {&args.json_out, &args.csv_out})
     if (*out)
       for (const auto& in : args.inputs) PAPILIO_CHECK(check_not_same_file(in, **out));
+  return {};
+}
+
+// --protocol faults: the clean stage against injected tracker faults (docs/benchmark.md).
+Status run_fault_bench(const BenchArgs& args) {
+  pipeline::FaultBenchOptions options;
+  options.seeds = seed_list(args.first_seed, args.n_seeds);
+  options.fill.step_m = args.step_m;
+  options.n_threads = args.threads;
+  if (args.methods.size() > 1) return usage_error("--protocol faults scores one fill method (--methods NAME)");
+  if (!args.methods.empty()) options.fill.method = args.methods.front();
+  if (args.csv_out) return usage_error("--protocol faults writes --json, not --csv");
+  PAPILIO_CHECK(options.validate());
+  PAPILIO_TRY(const io::ReadOptions read, to_read_options(args.input_options));
+  PAPILIO_CHECK(check_outputs(args));
+  std::vector<std::string> warnings;
+  auto flights = pipeline::load_truth_flights({args.inputs.begin(), args.inputs.end()}, read, warnings);
+  print_warnings(warnings);
+  if (!flights) return flights.error();
+  PAPILIO_TRY(const pipeline::FaultBenchResult result, pipeline::run_fault_bench(*flights, options));
+  (args.json_out == "-" ? std::cerr : std::cout) << pipeline::format_fault_bench(result);
+  if (args.json_out)
+    PAPILIO_CHECK(write_file_atomic(*args.json_out, json_text(pipeline::fault_bench_json(result), 2) + "\n"));
+  return {};
+}
+
+Status run_bench_fill(const BenchArgs& args) {
+  if (args.protocol == "faults") return run_fault_bench(args);
+  PAPILIO_TRY(const tune::BenchOptions options, bench_options(args));
+  PAPILIO_TRY(const io::ReadOptions read, to_read_options(args.input_options));
+  PAPILIO_CHECK(check_outputs(args));
   std::vector<std::string> warnings;
   const std::vector<std::filesystem::path> paths(args.inputs.begin(), args.inputs.end());
   auto result = pipeline::bench_fill_files(paths, read, options, warnings);
@@ -75,7 +105,7 @@ void add_bench_fill(CLI::App& app, Action& action) {
   auto args = std::make_shared<BenchArgs>();
   sub->add_option("data", args->inputs, "complete flights (a flight with gaps is cut to its longest complete stretch)")
       ->required();
-  sub->add_option("--protocol", args->protocol, "random30, random60, phase, both-wings")->capture_default_str();
+  sub->add_option("--protocol", args->protocol, "random30, random60, phase, both-wings, faults (the clean stage; docs/benchmark.md)")->capture_default_str();
   sub->add_option("--seeds", args->n_seeds, "number of seeds (gap layouts) per flight")->capture_default_str()->check(CLI::Range(1, 1000));
   sub->add_option("--first-seed", args->first_seed, "first seed; the others follow")->capture_default_str();
   sub->add_option("--methods", args->methods, "comma-separated fill methods (default: all: " + fill::fill_method_names() + ")")

@@ -4,6 +4,7 @@
 
 #include <fmt/core.h>
 
+#include <papilio/clean/clean.hpp>
 #include <papilio/core/atomic_file.hpp>
 #include <papilio/core/json_text.hpp>
 #include <papilio/fill/mirror_check.hpp>
@@ -30,16 +31,35 @@ std::optional<fill::MirrorReport> mirror_of(const Capture& capture) {
   return *report;
 }
 
-std::string mirror_text(const fill::MirrorReport& r) {
-  std::string text = "mirror (left wing = right wing reflected through the body plane, to 1e-6 mm):\n";
-  std::string lines = fill::describe(r);
+// Every line of `lines` indented by two spaces.
+std::string indented(const std::string& lines) {
+  std::string text;
   for (std::size_t at = 0; at < lines.size();) {
     const std::size_t end = lines.find('\n', at);
-    text += "  " + lines.substr(at, end - at + 1);
-    at = end + 1;
+    text += "  " + lines.substr(at, end == std::string::npos ? std::string::npos : end - at + 1);
+    at = end == std::string::npos ? lines.size() : end + 1;
   }
+  return text;
+}
+
+std::string mirror_text(const fill::MirrorReport& r) {
+  std::string text = "mirror (left wing = right wing reflected through the body plane, to 1e-6 mm):\n";
+  text += indented(fill::describe(r));
   return text + (r.is_mirrored ? "  => mirrored flight" : "  => not a mirrored flight") +
          fmt::format(" ({:.0f}% of frames)\n", 100.0 * r.mirrored_share());
+}
+
+// What the clean stage would change (it runs on a copy; the file is not touched).
+Expected<clean::CleanReport> clean_preview(const Capture& capture) {
+  Capture copy = capture;
+  return clean::clean_capture(copy);
+}
+
+std::string clean_text(const clean::CleanReport& report) {
+  std::string text = "clean (what `papilio process` would change first; --no-clean skips it):\n";
+  text += indented(clean::format_report(report, 10));
+  for (const std::string& w : report.warnings) text += "  warning: " + w + "\n";
+  return text;
 }
 
 Status run_inspect(const InspectArgs& args) {
@@ -48,7 +68,8 @@ Status run_inspect(const InspectArgs& args) {
   const io::CaptureSummary summary = io::summarize(capture);
   const auto mirror = mirror_of(capture);
   print_warnings(summary.warnings);
-  const std::string text = io::to_text(summary) + (mirror ? mirror_text(*mirror) : "");
+  PAPILIO_TRY(const clean::CleanReport cleaned, clean_preview(capture));
+  const std::string text = io::to_text(summary) + (mirror ? mirror_text(*mirror) : "") + clean_text(cleaned);
   if (!args.json_out) {
     std::cout << text;
     return {};
@@ -56,6 +77,7 @@ Status run_inspect(const InspectArgs& args) {
   (*args.json_out == "-" ? std::cerr : std::cout) << text;
   nlohmann::json json = io::to_json(summary);
   json["mirror"] = mirror ? fill::mirror_to_json(*mirror) : nlohmann::json(nullptr);
+  json["clean"] = clean::report_json(cleaned, clean::CleanOptions{});
   // Marker names and metadata come from the file and need not be UTF-8: bad bytes become U+FFFD.
   return write_file_atomic(*args.json_out, json_text(json, 2) + "\n");
 }

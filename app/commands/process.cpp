@@ -14,6 +14,7 @@
 #include <papilio/io/capture_io.hpp>
 #include <papilio/pipeline/process.hpp>
 
+#include "clean_options.hpp"
 #include "command.hpp"
 #include "input_options.hpp"
 
@@ -28,6 +29,7 @@ struct ProcessArgs {
   bool no_smooth = false;
   bool timings = false;
   bool extrapolate = false;
+  CleanArgs clean;
   InputOptions input_options;
 };
 
@@ -44,6 +46,8 @@ Expected<pipeline::ProcessOptions> process_options(const ProcessArgs& args) {
   if (args.sg_order) options.smooth.order = *args.sg_order;
   options.smooth_enabled = !args.no_smooth;
   options.fill.extrapolate = args.extrapolate;
+  options.clean = to_clean_options(args.clean);
+  if (args.clean.no_clean) options.clean_enabled = false;
   PAPILIO_CHECK(options.validate());
   return options;
 }
@@ -57,11 +61,14 @@ Status run_process(const ProcessArgs& args) {
   PAPILIO_TRY(Capture capture, io::read_capture(args.input, read_options));
   const double read_s = pipeline::seconds_since(read_start);
   print_warnings(capture.warnings);
+  const std::size_t n_warnings = capture.warnings.size();
   PAPILIO_TRY(const pipeline::ProcessResult result, pipeline::process(std::move(capture), options));
+  print_warnings({result.capture.warnings.begin() + std::ptrdiff_t(std::min(n_warnings, result.capture.warnings.size())),
+                  result.capture.warnings.end()});
   const auto write_start = std::chrono::steady_clock::now();
   PAPILIO_CHECK(io::write_capture(args.output, result.capture));
   if (args.timings)
-    std::cerr << nlohmann::json{{"read_s", read_s}, {"fill_s", result.seconds.fill_s},
+    std::cerr << nlohmann::json{{"read_s", read_s}, {"clean_s", result.seconds.clean_s}, {"fill_s", result.seconds.fill_s},
                                 {"smooth_s", result.seconds.smooth_s}, {"write_s", pipeline::seconds_since(write_start)}}.dump()
               << "\n";
   const bool json_to_stdout = args.json_out && *args.json_out == "-";
@@ -98,6 +105,7 @@ void add_process(CLI::App& app, Action& action) {
       ->type_name("FILE");
   sub->add_option("--json", args->json_out, "also write the summary as JSON to OUT ('-' = stdout only)")
       ->type_name("OUT");
+  add_clean_options(sub, args->clean, true);
   add_input_options(sub, args->input_options);
   on_select(sub, action, [args] { return run_process(*args); });
 }

@@ -3,11 +3,15 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include <fmt/core.h>
 
+#include <papilio/core/atomic_file.hpp>
+#include <papilio/core/json_text.hpp>
 #include <papilio/io/capture_io.hpp>
 #include <papilio/io/format_registry.hpp>
+#include <papilio/synth/faults.hpp>
 #include <papilio/synth/synth.hpp>
 
 #include "command.hpp"
@@ -20,6 +24,7 @@ namespace fs = std::filesystem;
 struct SynthArgs {
   std::string output;
   std::string asymmetry = "mild";
+  std::optional<std::string> faults;
   synth::SynthOptions options;
 };
 
@@ -28,6 +33,9 @@ fs::path truth_path(const fs::path& output) {
   return output.parent_path() / (output.stem().string() + ".truth" + output.extension().string());
 }
 
+// out.txt -> out.faults.json.
+fs::path faults_path(const fs::path& output) { return output.parent_path() / (output.stem().string() + ".faults.json"); }
+
 // Five markers do not fit the 9-column txt: say so before generating anything.
 Status check_format_holds(const SynthArgs& a) {
   if (a.output == "-") return usage_error("synth: -o needs a file path (the ground truth is written beside it)");
@@ -35,6 +43,9 @@ Status check_format_holds(const SynthArgs& a) {
   if (!extension.empty()) extension.erase(0, 1);
   for (char& c : extension) c = char(std::tolower(static_cast<unsigned char>(c)));
   PAPILIO_TRY(const io::FormatEntry* writer, io::choose_writer(a.output, extension, std::nullopt));
+  if (a.faults && a.faults->find("fragments=") != std::string::npos && writer->name == "txt")
+    return usage_error(fmt::format("synth: {}: fragments are extra unlabelled markers, which the 9-column txt format "
+                                   "cannot hold; write .csv, .tsv or .c3d instead", a.output));
   if (a.options.markers == 5 && writer->name == "txt")
     return usage_error(fmt::format("synth: {}: --markers 5 writes thorax plus dorsal and ventral markers per wing, "
                                    "which the 9-column txt format cannot hold; write .csv or .tsv instead "
@@ -46,17 +57,33 @@ Status run_synth(SynthArgs a) {
   PAPILIO_TRY(a.options.asymmetry, synth::asymmetry_from_string(a.asymmetry));
   PAPILIO_CHECK(a.options.validate());
   PAPILIO_CHECK(check_format_holds(a));
-  PAPILIO_TRY(const synth::SynthResult result, synth::generate(a.options));
+  std::optional<synth::FaultOptions> fault_options;
+  if (a.faults) {
+    synth::FaultOptions base;
+    base.seed = a.options.seed;
+    PAPILIO_TRY(fault_options, synth::parse_fault_spec(*a.faults, base));
+  }
+  PAPILIO_TRY(synth::SynthResult result, synth::generate(a.options));
+  std::optional<synth::FaultLog> faults;
+  if (fault_options) {
+    if (a.options.markers != 3) return usage_error("synth: --faults needs --markers 3");
+    PAPILIO_TRY(faults, synth::inject_faults(result.observed, *fault_options));
+  }
   const fs::path output = a.output, truth = truth_path(output);
   PAPILIO_CHECK(io::write_capture(truth, result.truth));
+  if (faults) PAPILIO_CHECK(write_file_atomic(faults_path(output), json_text(synth::to_json(*faults), 2) + "\n"));
   if (Status written = io::write_capture(output, result.observed); !written) {
     std::error_code ignored;
     fs::remove(truth, ignored);  // no truth without its capture
+    fs::remove(faults_path(output), ignored);
     return written;
   }
   std::cout << fmt::format("synth: wrote {} and {}: {} frames at {} Hz, {:.1f}% of frames missing a marker, seed {}\n",
                            output.string(), truth.string(), result.observed.n_frames(), a.options.rate_hz,
                            100 * result.missing_fraction, a.options.seed);
+  if (faults)
+    std::cout << fmt::format("synth: wrote {}: {} swaps, {} spikes, {} fragments injected\n", faults_path(output).string(),
+                             faults->swaps.size(), faults->spikes.size(), faults->fragments.size());
   return {};
 }
 
@@ -83,6 +110,10 @@ void add_synth(CLI::App& app, Action& action) {
       ->capture_default_str();
   sub->add_option("--flap-frequency-hz", o.flap_frequency_hz, "Flapping frequency, used exactly")
       ->capture_default_str();
+  sub->add_option("--faults", args->faults,
+                  "inject tracker faults, e.g. swaps=2,spikes=0.01,fragments=1 (spikes: the wing rate; the thorax gets "
+                  "0.3x); writes FILE.faults.json")
+      ->type_name("SPEC");
   on_select(sub, action, [args] { return run_synth(*args); });
 }
 

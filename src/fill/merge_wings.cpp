@@ -238,6 +238,37 @@ void merge_wing(const Capture& in, const WingMarkers& w, const Geometry& g, Offs
 
 bool is_pair_role(const WingMarkers& w, Role role) { return role == w.dorsal || role == w.ventral; }
 
+// The clean record of marker `from` onto `to`; an entry already there (the pair's other member at
+// the same frame) is kept, and counted.
+std::size_t carry_clean(const Capture& in, std::size_t from, Capture& out, std::size_t to) {
+  std::size_t n_kept_other = 0;
+  for (const auto& [frame, entry] : in.clean.marker_entries(from)) {
+    if (out.clean.find(frame, to)) {
+      ++n_kept_other;
+      continue;
+    }
+    out.clean.set(frame, to, entry.kind, in.clean.detail(entry), entry.raw_mm);
+  }
+  return n_kept_other;
+}
+
+// Every marker's clean record into the merged layout (a pair's goes to its wing marker).
+void carry_clean_records(const Capture& in, const std::vector<const WingMarkers*>& merged_from,
+                         const std::vector<std::size_t>& source, Capture& out) {
+  for (std::size_t k = 0; k < merged_from.size(); ++k) {
+    if (!merged_from[k]) {
+      carry_clean(in, source[k], out, k);
+      continue;
+    }
+    std::size_t collisions = 0;
+    for (const auto& index : {merged_from[k]->dorsal_index, merged_from[k]->ventral_index})
+      if (index) collisions += carry_clean(in, *index, out, k);
+    if (collisions > 0)
+      out.warnings.push_back(fmt::format("merge: the {}'s dorsal and ventral markers were both cleaned in {} frames; "
+                                         "the merged record keeps the dorsal's", merged_from[k]->key, collisions));
+  }
+}
+
 }  // namespace
 
 Expected<Capture> merge_dorsal_ventral(const Capture& five, const MergeOptions& options) {
@@ -269,6 +300,7 @@ Expected<Capture> merge_dorsal_ventral(const Capture& five, const MergeOptions& 
     if (merged_from[k]) merge_wing(five, *merged_from[k], geometry, options.offset_frame, out, k);
     else copy_marker(five, source[k], out, k);
   }
+  carry_clean_records(five, merged_from, source, out);
   out.metadata["merge.offset_frame"] = options.offset_frame == OffsetFrame::wing ? "wing" : "world";
   out.metadata["merge.axis_step_frames"] = std::to_string(options.axis_step_frames);
   return out;

@@ -8,7 +8,7 @@
 namespace papilio::pipeline {
 namespace {
 
-constexpr std::string_view k_known_keys = "method, step_m, max_gap_frames, sg_window, sg_order";
+constexpr std::string_view k_known_keys = "method, step_m, max_gap_frames, sg_window, sg_order, clean";
 
 Expected<std::size_t> read_count(const nlohmann::json& value, const std::string& source, const std::string& key) {
   if (!value.is_number_integer() || value.get<long long>() < 0)
@@ -29,6 +29,9 @@ Status apply_key(ProcessOptions& options, const std::string& key, const nlohmann
     PAPILIO_TRY(options.smooth.window_frames, read_count(value, source, key));
   } else if (key == "sg_order") {
     PAPILIO_TRY(options.smooth.order, read_count(value, source, key));
+  } else if (key == "clean") {
+    if (!value.is_boolean()) return bad_data(fmt::format("{}: 'clean' must be true or false (got {})", source, value.dump()));
+    options.clean_enabled = value.get<bool>();
   } else {
     return bad_data(fmt::format("{}: unknown key '{}' (known: {})", source, key, k_known_keys));
   }
@@ -38,6 +41,7 @@ Status apply_key(ProcessOptions& options, const std::string& key, const nlohmann
 }  // namespace
 
 Status ProcessOptions::validate() const {
+  if (clean_enabled) PAPILIO_CHECK(clean.validate());
   PAPILIO_CHECK(fill.validate());
   if (smooth_enabled) PAPILIO_CHECK(smooth.validate());
   return {};

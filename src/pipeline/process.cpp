@@ -83,6 +83,12 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
 
 Expected<ProcessResult> process(Capture input, const ProcessOptions& options) {
   PAPILIO_CHECK(options.validate());
+  const auto clean_start = std::chrono::steady_clock::now();
+  std::optional<clean::CleanReport> cleaned;
+  if (options.clean_enabled) {
+    PAPILIO_TRY(cleaned, clean::clean_capture(input, options.clean));
+  }
+  const double clean_s = seconds_since(clean_start);
   const auto fill_start = std::chrono::steady_clock::now();
   if (has_dorsal_ventral(input)) {
     fill::MergeOptions merge;
@@ -90,7 +96,8 @@ Expected<ProcessResult> process(Capture input, const ProcessOptions& options) {
     PAPILIO_TRY(input, fill::merge_dorsal_ventral(input, merge));
   }
   PAPILIO_CHECK(check_window_fits(input, options));
-  ProcessResult result{std::move(input), {}, {}, {}};
+  ProcessResult result{std::move(input), std::move(cleaned), {}, {}, {}};
+  result.seconds.clean_s = clean_s;
   PAPILIO_TRY(fill::FillReport report, fill::run_fill(result.capture, options.fill));
   result.notes = std::move(report.notes);
   result.seconds.fill_s = seconds_since(fill_start);
@@ -145,6 +152,7 @@ std::string format_summary(const ProcessResult& result) {
                   : "\n";
   }
   for (const std::string& note : result.notes) out += "note: " + note + "\n";
+  if (result.clean) out += clean::format_report(*result.clean);
   return out;
 }
 
@@ -157,7 +165,8 @@ nlohmann::json summary_json(const ProcessResult& result, const ProcessOptions& o
                        {"still_missing", s.still_missing},
                        {"error_median_mm", error_json(s.error_median_mm)}, {"error_max_mm", error_json(s.error_max_mm)}});
   }
-  const nlohmann::json parameters = {{"method", options.fill.method},
+  const nlohmann::json parameters = {{"clean", options.clean_enabled},
+                                     {"method", options.fill.method},
                                      {"step_m", options.fill.step_m},
                                      {"max_gap_frames", options.fill.max_gap_frames},
                                      {"extrapolate", options.fill.extrapolate},
@@ -165,7 +174,8 @@ nlohmann::json summary_json(const ProcessResult& result, const ProcessOptions& o
                                      {"sg_window", options.smooth.window_frames},
                                      {"sg_order", options.smooth.order}};
   return {{"parameters", parameters}, {"frames", result.capture.n_frames()}, {"markers", markers},
-          {"notes", result.notes}};
+          {"notes", result.notes},
+          {"clean", result.clean ? clean::report_json(*result.clean, options.clean) : nlohmann::json(nullptr)}};
 }
 
 }  // namespace papilio::pipeline

@@ -5,12 +5,14 @@
 #include <chrono>
 #include <cstddef>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
+#include <papilio/clean/clean.hpp>
 #include <papilio/core/capture.hpp>
 #include <papilio/core/expected.hpp>
 #include <papilio/fill/options.hpp>
@@ -19,14 +21,16 @@
 namespace papilio::pipeline {
 
 struct ProcessOptions {
+  clean::CleanOptions clean;
+  bool clean_enabled = true;   // CLI --no-clean clears it: the output is then the fill's alone
   fill::FillOptions fill;
   smooth::SavgolOptions smooth;
   bool smooth_enabled = true;  // CLI --no-smooth clears it
-  // Fails (usage) naming the CLI option at fault; smoothing options are checked only when enabled.
+  // Fails (usage) naming the CLI option at fault; clean and smoothing options only when enabled.
   Status validate() const;
 };
 
-// Reads {"method": "paper", "step_m": 8, "sg_window": 19, "sg_order": 13} (every key optional)
+// Reads {"method": "paper", "step_m": 8, "sg_window": 19, "sg_order": 13, "clean": true} (every key optional)
 // over `base`. Fails naming the file: io (unreadable), bad_data (not JSON, not an object, a value of
 // the wrong type, an unknown key, which it names), usage (values that fail validate()).
 Expected<ProcessOptions> load_params(const std::filesystem::path& path, ProcessOptions base = {});
@@ -51,18 +55,20 @@ double seconds_since(std::chrono::steady_clock::time_point start);
 
 // Wall-clock seconds of the processing stages (I/O excluded), for the benchmarks.
 struct StageSeconds {
+  double clean_s = 0.0;   // the clean stage
   double fill_s = 0.0;    // dorsal/ventral merge and gap fill
   double smooth_s = 0.0;  // Savitzky-Golay
 };
 
 struct ProcessResult {
   Capture capture;
+  std::optional<clean::CleanReport> clean;  // what the clean stage did (none with --no-clean)
   std::vector<MarkerSummary> markers;
   std::vector<std::string> notes;  // end gaps left missing, runs too short to smooth, fallbacks
   StageSeconds seconds;
 };
 
-// Fills and smooths `input`. A five-marker capture (dorsal/ventral roles) is first merged into one
+// Cleans (clean::clean_capture, unless clean_enabled is false), fills and smooths `input`. A five-marker capture (dorsal/ventral roles) is first merged into one
 // marker per wing (fill::merge_dorsal_ventral, body axis step = step_m). Measured samples are never changed by the fill (smoothing then
 // smooths every finite run, measured and filled alike; the fill record is kept). The parameters
 // are recorded in capture.metadata ("method", "step_m", "sg_window", "sg_order", "smooth",
@@ -74,11 +80,13 @@ Expected<ProcessResult> process(Capture input, const ProcessOptions& options);
 std::vector<FillMethod> summary_fill_methods();
 
 // A plain-text table: marker, missing before, filled by each method, still missing, estimated error
-// (median / max mm, when any sample has one); then notes (end gaps, long gaps, fallbacks).
+// (median / max mm, when any sample has one); then notes (end gaps, long gaps, fallbacks); then
+// what the clean stage changed.
 std::string format_summary(const ProcessResult& result);
 
 // {"parameters": {...}, "markers": [{"name", "missing_before", "filled": {"spline": n, ...},
-// "still_missing", "error_median_mm", "error_max_mm" (null when none)}], "notes": [...]}.
+// "still_missing", "error_median_mm", "error_max_mm" (null when none)}], "notes": [...],
+// "clean": clean::report_json(...) or null with --no-clean}.
 nlohmann::json summary_json(const ProcessResult& result, const ProcessOptions& options);
 
 }  // namespace papilio::pipeline
