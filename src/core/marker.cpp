@@ -28,6 +28,7 @@ constexpr std::array<std::pair<FillMethod, std::string_view>, k_fill_method_coun
     {FillMethod::ventral_only, "ventral_only"},
     {FillMethod::xgboost, "xgboost"},
     {FillMethod::model, "model"},
+    {FillMethod::solved, "solved"},
 }};
 
 template <class Table, class Key>

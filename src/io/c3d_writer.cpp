@@ -25,6 +25,12 @@ constexpr std::size_t k_max_header_events = 18;
 constexpr std::size_t k_max_label_chars = 125;  // 255 labels of 125 fit one parameter record (int16 offset)
 constexpr std::size_t k_max_blocks = 255;     // the parameter header counts blocks in one byte
 
+// Samples whose residual byte is the capture's own quality (a solved position keeps the solver's
+// residual, e.g. Motive's Mean Marker Error); the others carry the fill's estimated error.
+bool carries_residual(FillMethod how) {
+  return how == FillMethod::measured || how == FillMethod::solved || how == FillMethod::missing;
+}
+
 // POINT:SCALE magnitude: the largest coordinate over 32000 (the guide's rule), raised where a
 // residual or fill error would not fit the 8-bit residual byte; at least 1e-4 mm.
 double point_scale(const Capture& c) {
@@ -33,7 +39,7 @@ double point_scale(const Capture& c) {
     for (std::size_t f = 0; f < c.n_frames(); ++f) {
       if (c.is_missing(f, m)) continue;
       max_coordinate = std::max(max_coordinate, c.position(f, m).cwiseAbs().maxCoeff());
-      const double r = c.fill(f, m) == FillMethod::measured ? (c.has_quality() ? c.residual(f, m) : 0.0f) : c.error_mm(f, m);
+      const double r = carries_residual(c.fill(f, m)) ? (c.has_quality() ? c.residual(f, m) : 0.0f) : c.error_mm(f, m);
       if (std::isfinite(r)) max_residual = std::max(max_residual, r);
     }
   return std::max({max_coordinate / 32000.0, max_residual / 255.0, 1e-4});
@@ -43,7 +49,7 @@ double point_scale(const Capture& c) {
 float residual_word(const Capture& c, std::size_t f, std::size_t m, double scale) {
   if (c.is_missing(f, m)) return -1.0f;
   const FillMethod how = c.fill(f, m);
-  if (how == FillMethod::measured || how == FillMethod::missing) {
+  if (carries_residual(how)) {
     if (!c.has_quality()) return 0.0f;
     const double r = c.residual(f, m);
     if (!(r >= 0)) return 0.0f;

@@ -13,6 +13,7 @@ export const fillColors = [
   '#e377c2', // ventral_only
   '#ffbf00', // xgboost
   '#00c853', // model
+  '#6d4c41', // solved
 ];
 
 export function markerColor(role) {

@@ -36,16 +36,19 @@ enum class FillMethod : std::uint8_t {
   ventral_only = 7,    // ventral marker shifted by the estimated dorsal-ventral offset
   xgboost = 8,         // gradient-boosted trees (baseline)
   model = 9,           // papilio's own fill (see docs/algorithms.md)
+  solved = 10,         // computed by the capture software from other markers, not seen itself
+                       // (OptiTrack Motive Rigid Body / Bone positions and their solved markers)
 };
-inline constexpr int k_fill_method_count = 10;
+inline constexpr int k_fill_method_count = 11;
 
 std::string_view to_string(FillMethod method);
 std::optional<FillMethod> fill_method_from_string(std::string_view name);
 
-// True for samples that come from the capture itself (a merged dorsal/ventral pair counts).
+// True for samples that come from the capture itself (a merged dorsal/ventral pair and a position
+// the capture software solved count: no fill made them).
 constexpr bool is_measured(FillMethod m) {
   return m == FillMethod::measured || m == FillMethod::dorsal_ventral ||
-         m == FillMethod::dorsal_only || m == FillMethod::ventral_only;
+         m == FillMethod::dorsal_only || m == FillMethod::ventral_only || m == FillMethod::solved;
 }
 
 struct Marker {
