@@ -10,6 +10,7 @@
 #include <papilio/core/atomic_file.hpp>
 #include <papilio/io/fill_sidecar.hpp>
 #include <papilio/io/format_registry.hpp>
+#include <papilio/io/frame_conversion.hpp>
 #include <papilio/io/roles.hpp>
 
 #include "io/detail/text_scan.hpp"
@@ -91,12 +92,29 @@ void load_sidecar_if_present(const fs::path& path, Capture& capture) {
     capture.warnings.push_back(status.error().message + "; fill record not loaded");
 }
 
-// The reader's result: streamed from the file when the format can, else parsed from its bytes.
-Expected<Capture> parse_with(const FormatEntry& format, const fs::path& path, const std::string& source,
-                             std::optional<double> rate_hz) {
-  if (format.read_path) return format.read_path(path, source, rate_hz);
-  PAPILIO_TRY(const std::string bytes, read_file(path));
-  return format.parse(bytes, source, rate_hz);
+// The reader's result: streamed from the file when the format can, else parsed from its bytes;
+// converted into papilio's frame either way.
+Expected<Capture> parse_with(const FormatEntry& format, const fs::path& path, const ParseContext& context) {
+  if (!format.read_path) {
+    PAPILIO_TRY(const std::string bytes, read_file(path));
+    return parse_capture(format, bytes, context);
+  }
+  PAPILIO_TRY(Capture capture, format.read_path(path, context));
+  PAPILIO_CHECK(to_papilio_frame(capture, format, context));
+  return capture;
+}
+
+Expected<ParseContext> context_of(const fs::path& path, const ReadOptions& options) {
+  ParseContext context;
+  context.source = path.string();
+  context.rate_hz = options.rate_hz;
+  context.path = path;
+  context.units = options.units;
+  if (options.up_axis) context.up_axis = up_axis_from_string(*options.up_axis);
+  if (options.layout) {
+    PAPILIO_TRY(context.layout, TableLayout::from_json_file(*options.layout));
+  }
+  return context;
 }
 
 }  // namespace
@@ -150,9 +168,15 @@ Status ReadOptions::validate() const {
   if (rate_hz) PAPILIO_CHECK(validate_rate(*rate_hz, "--rate"));
   if (format) {
     bool known = false;
-    for (const FormatEntry& f : format_table()) known |= f.name == detail::lower(*format) || f.extension == detail::lower(*format);
+    for (const FormatEntry& f : format_table())
+      known |= f.name == detail::lower(*format) || (!f.extension.empty() && f.extension == detail::lower(*format));
     if (!known) return usage_error("--format " + *format + ": unknown format");
   }
+  if (up_axis && !up_axis_from_string(*up_axis))
+    return usage_error("--up-axis " + *up_axis + ": expected +x, -x, +y, -y, +z or -z");
+  if (units && !mm_per_unit(*units)) return usage_error("--units " + *units + ": expected mm, cm or m");
+  if (layout && format && detail::lower(*format) != "layout")
+    return usage_error("--layout reads the file as a described table; it cannot be combined with --format " + *format);
   return {};
 }
 
@@ -173,8 +197,10 @@ Expected<Capture> read_capture(const fs::path& path, const ReadOptions& options)
   const std::string source = path.string();
   PAPILIO_TRY(const std::string head, read_file_head(path, 4096));  // enough to choose the reader
   if (head.empty()) return bad_data(source + ": empty file");
-  PAPILIO_TRY(const FormatEntry* format, choose_reader(source, extension_of(path), head, options.format));
-  PAPILIO_TRY(Capture capture, parse_with(*format, path, source, options.rate_hz));
+  PAPILIO_TRY(const ParseContext context, context_of(path, options));
+  const auto format_name = options.layout ? std::optional<std::string>("layout") : options.format;
+  PAPILIO_TRY(const FormatEntry* format, choose_reader(source, extension_of(path), head, format_name));
+  PAPILIO_TRY(Capture capture, parse_with(*format, path, context));
   PAPILIO_CHECK(check_unique_names(capture, source));
   PAPILIO_CHECK(check_plausible_positions(capture, source));
   capture.metadata["format"] = std::string(format->name);

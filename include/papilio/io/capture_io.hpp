@@ -27,19 +27,37 @@ struct MarkerMap {
   std::optional<std::string>& get(Role role);
 };
 
+// How to read a capture: the CLI's input options (app/input_options.cpp) and the Python
+// bindings fill these fields one to one; every field has a default that reads a file as it says.
 struct ReadOptions {
-  std::optional<std::string> format;  // "txt", "tsv", "csv", "vicon", "trc", "c3d"; else by extension / first line
-  std::optional<double> rate_hz;      // overrides the file's rate; txt default 500 Hz
+  // A name of io::format_table() ("txt", "tsv", "csv", "vicon", "motive", "dltdv", "anipose",
+  // "dlc3d", "trc", "c3d", "layout"); else by extension, then by the first line.
+  std::optional<std::string> format;
+  std::optional<double> rate_hz;      // Hz; overrides the file's rate (txt default 500; DLTdv,
+                                      // Anipose and DeepLabCut files need it)
   MarkerMap roles;                    // explicit roles; unnamed roles are guessed
   bool guess_roles = true;
-  Status validate() const;            // rate finite and > 0, format known
+  // The file's up axis: "+x", "-x", "+y", "-y", "+z" or "-z"; none = the format's own (Motive +y,
+  // DeepLabCut 3D -y, a layout's up_axis, else +z). Positions are turned once, on reading, into
+  // papilio's right-handed +Z-up frame (io/frame_conversion.hpp).
+  std::optional<std::string> up_axis;
+  // The file's length unit: "mm", "cm" or "m"; none = what the file states (Motive Length Units,
+  // TRC Units, C3D POINT:UNITS, a layout's units), else mm. Given, it wins over the file (warned).
+  std::optional<std::string> units;
+  // A JSON table layout (io/table_layout.hpp): reads any delimited table (format "layout").
+  std::optional<std::filesystem::path> layout;
+  // Usage errors: rate not finite and > 0, unknown format, up axis or unit, a format other than
+  // "layout" together with a layout.
+  Status validate() const;
 };
 
-// Reads a capture. Sets metadata["format"] and metadata["source"]; reader warnings and role
+// Reads a capture, in mm with +Z up. Sets metadata["format"], metadata["source"], metadata["units"]
+// (the file's unit) and metadata["up_axis"] (the file's up axis); reader warnings and role
 // guesses go to Capture::warnings. For formats without an inline fill record (txt, tsv, trc,
 // vicon) a sidecar `PATH.fill.tsv` beside the file is loaded when present.
 // Fails: io (missing, directory, unreadable), bad_data (content; message names file and line),
-// usage (unknown format name, bad rate, a marker map naming an absent marker).
+// usage (unknown format name, bad rate, unit or axis, a bad layout file, a rate the format needs
+// but the file and options lack, a marker map naming an absent marker).
 // A marker with a thorax or wing role that is missing in every frame is an error naming it.
 Expected<Capture> read_capture(const std::filesystem::path& path, const ReadOptions& options = {});
 

@@ -58,8 +58,11 @@ bool apply_run(const double* v, Capture& capture) {
   return true;
 }
 
+// Keys a reader sets for the file it read; written back they would describe the wrong file (the
+// up axis of a Motive source, already turned to +Z, would be turned again).
 bool is_reader_key(const std::string& key) {
-  return key == "format" || key == "source" || key == "units" || key == "processor" || key == "storage";
+  return key == "format" || key == "source" || key == "units" || key == "processor" || key == "storage" ||
+         key == "up_axis" || key == "units_assumed" || key == "residual_units";
 }
 
 std::vector<std::string> metadata_entries(const std::map<std::string, std::string>& metadata) {
