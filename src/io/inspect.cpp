@@ -4,10 +4,14 @@
 
 #include <fmt/format.h>
 
+#include <papilio/core/atomic_file.hpp>
+#include <papilio/io/format_registry.hpp>
+
 namespace papilio::io {
 
 MarkerSummary summarize_marker(const Capture& capture, std::size_t marker) {
   MarkerSummary s{capture.marker(marker).name, capture.marker(marker).role};
+  s.solved_frames = capture.count_fill(marker, FillMethod::solved);
   std::size_t run = 0;
   for (std::size_t f = 0; f <= capture.n_frames(); ++f) {
     if (f < capture.n_frames() && capture.is_missing(f, marker)) {
@@ -35,6 +39,7 @@ CaptureSummary summarize(const Capture& capture) {
   s.format = take("format", "unknown");
   s.source = take("source", "");
   s.units = take("units", "mm");
+  s.up_axis = take("up_axis", "+z");
   s.rate_hz = capture.rate_hz();
   s.frames = capture.n_frames();
   s.duration_s = capture.duration_s();
@@ -47,17 +52,20 @@ nlohmann::json to_json(const CaptureSummary& s) {
   nlohmann::json markers = nlohmann::json::array();
   for (const MarkerSummary& m : s.markers)
     markers.push_back({{"name", m.name}, {"role", std::string(to_string(m.role))}, {"missing_frames", m.missing_frames},
-                       {"gaps", m.gaps}, {"longest_gap_frames", m.longest_gap_frames}});
-  return {{"format", s.format}, {"source", s.source},     {"units", s.units},       {"rate_hz", s.rate_hz},
-          {"frames", s.frames}, {"duration_s", s.duration_s}, {"markers", markers}, {"metadata", s.metadata},
+                       {"gaps", m.gaps}, {"longest_gap_frames", m.longest_gap_frames},
+                       {"solved_frames", m.solved_frames}});
+  return {{"format", s.format},     {"source", s.source},   {"units", s.units},
+          {"up_axis", s.up_axis},   {"rate_hz", s.rate_hz}, {"frames", s.frames},
+          {"duration_s", s.duration_s}, {"markers", markers}, {"metadata", s.metadata},
           {"warnings", s.warnings}};
 }
 
 std::string to_text(const CaptureSummary& s) {
   fmt::memory_buffer out;
   auto it = std::back_inserter(out);
-  fmt::format_to(it, "{}: {} format, {} Hz, {} frames ({:.3f} s), units {} (read as mm)\n", s.source, s.format,
-                 s.rate_hz, s.frames, s.duration_s, s.units);
+  fmt::format_to(it, "{}: {} format, {} Hz, {} frames ({:.3f} s), units {} (read as mm), up axis {}{}\n", s.source,
+                 s.format, s.rate_hz, s.frames, s.duration_s, s.units, s.up_axis,
+                 s.up_axis == "+z" ? "" : " (turned to +z)");
   for (const auto& [key, value] : s.metadata) fmt::format_to(it, "  {}: {}\n", key, value);
   fmt::format_to(it, "{} markers:\n", s.markers.size());
   std::size_t width = 4;
@@ -65,9 +73,21 @@ std::string to_text(const CaptureSummary& s) {
   fmt::format_to(it, "  {:<{}}  {:<18}  {:>7}  {:>5}  {:>11}\n", "name", width, "role", "missing", "gaps",
                  "longest gap");
   for (const MarkerSummary& m : s.markers)
-    fmt::format_to(it, "  {:<{}}  {:<18}  {:>7}  {:>5}  {:>11}\n", m.name, width, to_string(m.role), m.missing_frames,
-                   m.gaps, m.longest_gap_frames);
+    fmt::format_to(it, "  {:<{}}  {:<18}  {:>7}  {:>5}  {:>11}{}\n", m.name, width, to_string(m.role), m.missing_frames,
+                   m.gaps, m.longest_gap_frames, m.solved_frames > 0 ? "  solved" : "");
   return std::string(out.data(), out.size());
+}
+
+std::optional<TableLayout> guess_unknown_table(const std::filesystem::path& path, const ReadOptions& options) {
+  if (options.format || options.layout) return std::nullopt;
+  const auto head = read_file_head(path, 64 << 10);
+  if (!head || head->empty()) return std::nullopt;
+  std::string ext = path.extension().string();
+  if (!ext.empty()) ext.erase(0, 1);
+  if (choose_reader(path.string(), ext, std::string_view(*head).substr(0, 4096), std::nullopt)) return std::nullopt;
+  TableLayout layout = guess_layout(*head);
+  if (layout.markers.empty()) return std::nullopt;
+  return layout;
 }
 
 }  // namespace papilio::io

@@ -2,6 +2,8 @@
 // `papilio inspect`: what a capture file holds (format, rate, frames, markers with roles, missing
 // samples and gaps, warnings), as a struct, JSON and text.
 #include <cstddef>
+#include <filesystem>
+#include <optional>
 #include <map>
 #include <string>
 #include <vector>
@@ -9,6 +11,8 @@
 #include <nlohmann/json.hpp>
 
 #include <papilio/core/capture.hpp>
+#include <papilio/io/capture_io.hpp>
+#include <papilio/io/table_layout.hpp>
 
 namespace papilio::io {
 
@@ -18,12 +22,14 @@ struct MarkerSummary {
   std::size_t missing_frames = 0;      // frames where the marker is NaN
   std::size_t gaps = 0;                // maximal runs of missing frames
   std::size_t longest_gap_frames = 0;  // 0 when there is no gap
+  std::size_t solved_frames = 0;       // frames whose position the capture software solved
 };
 
 struct CaptureSummary {
   std::string format;  // metadata["format"]
   std::string source;
   std::string units;   // units in the file ("mm" when the format has no unit field); data are mm
+  std::string up_axis; // the file's up axis, turned to +z on reading ("+z" when nothing turned it)
   double rate_hz = 0;
   std::size_t frames = 0;  // frames really present
   double duration_s = 0;
@@ -35,10 +41,15 @@ struct CaptureSummary {
 MarkerSummary summarize_marker(const Capture& capture, std::size_t marker);
 CaptureSummary summarize(const Capture& capture);
 
-// Keys: format, source, units, rate_hz, frames, duration_s, markers [{name, role, missing_frames,
-// gaps, longest_gap_frames}], metadata {...}, warnings [...].
+// Keys: format, source, units, up_axis, rate_hz, frames, duration_s, markers [{name, role,
+// missing_frames, gaps, longest_gap_frames, solved_frames}], metadata {...}, warnings [...].
 nlohmann::json to_json(const CaptureSummary& summary);
 // Human-readable, several lines (no warnings: the CLI prints those on stderr).
 std::string to_text(const CaptureSummary& summary);
+
+// For `inspect` on a file that no format reads (no --format or --layout given): a layout guessed
+// from its first 64 KiB when some format's detection fails and the file looks like a table with
+// markers (io/table_layout.hpp); none otherwise.
+std::optional<TableLayout> guess_unknown_table(const std::filesystem::path& path, const ReadOptions& options);
 
 }  // namespace papilio::io
