@@ -22,7 +22,7 @@ const std::array k_methods = {
     FillMethodInfo{"papilio", "papilio's fill: mirror + residual, neighbouring wingbeats and spline, averaged per gap "
                               "by a cross-check on hidden measured frames, with error estimates (docs/algorithms.md)",
                    &model_fill},
-    FillMethodInfo{"spline", "per-coordinate not-a-knot cubic spline of every gap (baseline)", &spline_fill},
+    FillMethodInfo{"spline", "per-coordinate not-a-knot cubic spline of every gap (baseline)", &spline_fill, false},
     FillMethodInfo{"xgboost", "gradient-boosted trees learning one wing from the other in the body frame "
                               "(baseline, Section 5.1; docs/benchmark.md)", &xgboost_method},
 };

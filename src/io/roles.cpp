@@ -83,7 +83,7 @@ Status apply_explicit(Capture& capture, const MarkerMap& map) {
 void guess_by_name(Capture& capture, std::vector<std::string>& guesses) {
   for (std::size_t m = 0; m < capture.n_markers(); ++m) {
     Marker& marker = capture.marker(m);
-    if (marker.role != Role::other) continue;
+    if (marker.role != Role::other || !is_guessable(capture, m)) continue;
     const Role role = role_from_marker_name(marker.name);
     if (role == Role::other || capture.find_role(role)) continue;
     marker.role = role;
@@ -92,6 +92,25 @@ void guess_by_name(Capture& capture, std::vector<std::string>& guesses) {
 }
 
 }  // namespace
+
+bool is_guessable(const Capture& capture, std::size_t marker) {
+  return capture.count_fill(marker, FillMethod::solved) == 0;
+}
+
+std::string describe_roles(const Capture& capture) {
+  std::string list;
+  constexpr std::size_t k_max_listed = 12;
+  for (std::size_t m = 0; m < capture.n_markers() && m < k_max_listed; ++m) {
+    const Marker& marker = capture.marker(m);
+    const std::string role = marker.role != Role::other ? std::string(to_string(marker.role))
+                             : is_guessable(capture, m) ? "none"
+                                                        : "none, solved: never guessed";
+    list += fmt::format("{}'{}' ({})", list.empty() ? "" : ", ", marker.name, role);
+  }
+  if (capture.n_markers() > k_max_listed) list += fmt::format(", ... ({} markers)", capture.n_markers());
+  return "markers: " + list + "; name them with --thorax NAME --right-wing NAME --left-wing NAME (or --markers-map "
+         "FILE.json)";
+}
 
 Role role_from_marker_name(std::string_view name) {
   const std::string normalized = normalize_name(name);

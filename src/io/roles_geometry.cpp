@@ -46,11 +46,14 @@ double mean_height_difference(const Capture& capture, std::size_t a, std::size_t
   return sum;
 }
 
-// Markers without a role that are seen at least once (a never-seen marker gets no guessed role).
+// Markers without a role that are seen at least once and not solved (a never-seen marker gets no
+// guessed role, a solved one never does).
 std::vector<std::size_t> free_markers(const Capture& capture) {
   std::vector<std::size_t> out;
   for (std::size_t m = 0; m < capture.n_markers(); ++m)
-    if (capture.marker(m).role == Role::other && capture.missing_count(m) < capture.n_frames()) out.push_back(m);
+    if (capture.marker(m).role == Role::other && capture.missing_count(m) < capture.n_frames() &&
+        is_guessable(capture, m))
+      out.push_back(m);
   return out;
 }
 
@@ -128,7 +131,8 @@ void warn_pair(Capture& capture, std::size_t thorax, Role right_role, Role left_
 }  // namespace
 
 void guess_by_geometry(Capture& capture, std::vector<std::string>& guesses) {
-  const std::size_t n = capture.n_markers();
+  std::size_t n = 0;  // the markers a guess may choose from (solved ones never are)
+  for (std::size_t m = 0; m < capture.n_markers(); ++m) n += is_guessable(capture, m) ? 1 : 0;
   if (n != 3 && n != 5) return;
   if (free_markers(capture).empty()) return;
   guess_thorax(capture, guesses);

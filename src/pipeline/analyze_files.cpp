@@ -8,6 +8,7 @@
 #include <papilio/analyze/paper_table2.hpp>
 #include <papilio/analyze/series_csv.hpp>
 #include <papilio/core/atomic_file.hpp>
+#include <papilio/io/roles.hpp>
 
 #include "pipeline/detail/output_names.hpp"
 
@@ -61,6 +62,9 @@ Expected<AnalyzeFilesResult> analyze_files(const std::vector<std::filesystem::pa
   AnalyzeFilesResult result;
   for (const auto& input : inputs) {
     PAPILIO_TRY(Capture capture, io::read_capture(input, options.read));
+    if (const auto wings = require_wing_set(capture); !wings)  // a foreign capture: say how to name them
+      return bad_data(input.string() + ": " + wings.error().message + " (analyze measures a thorax and two wings); " +
+                      io::describe_roles(capture));
     PAPILIO_TRY(auto flight, analyze::analyze_flight(capture, input.string(), options.analyze));
     result.flights.push_back(std::move(flight));
   }

@@ -8,6 +8,7 @@
 
 #include <papilio/fill/merge_wings.hpp>
 #include <papilio/fill/registry.hpp>
+#include <papilio/io/roles.hpp>
 
 namespace papilio::pipeline {
 namespace {
@@ -67,6 +68,17 @@ Status check_window_fits(const Capture& capture, const ProcessOptions& options) 
   return {};
 }
 
+// A fill that works on thorax and wings, on a capture without them (a foreign capture whose roles
+// were not guessed): the error says which markers there are and how to name them.
+Status check_fill_roles(const Capture& capture, const ProcessOptions& options) {
+  const fill::FillMethodInfo* method = fill::find_fill_method(options.fill.method);
+  if (method == nullptr || !method->needs_wing_set) return {};
+  const Expected<WingSet> wings = require_wing_set(capture);
+  if (wings) return {};
+  return bad_data(fmt::format("{} (the {} fill works on a thorax and two wings); {}, or use --method spline, which "
+                              "fills any capture", wings.error().message, options.fill.method, io::describe_roles(capture)));
+}
+
 bool has_dorsal_ventral(const Capture& capture) {
   for (const Marker& m : capture.markers())
     if (m.role == Role::right_wing_dorsal || m.role == Role::right_wing_ventral || m.role == Role::left_wing_dorsal ||
@@ -90,6 +102,7 @@ Expected<ProcessResult> process(Capture input, const ProcessOptions& options) {
     PAPILIO_TRY(input, fill::merge_dorsal_ventral(input, merge));
   }
   PAPILIO_CHECK(check_window_fits(input, options));
+  PAPILIO_CHECK(check_fill_roles(input, options));
   ProcessResult result{std::move(input), {}, {}, {}};
   PAPILIO_TRY(fill::FillReport report, fill::run_fill(result.capture, options.fill));
   result.notes = std::move(report.notes);

@@ -28,6 +28,7 @@ struct FillMethodInfo {
   std::string_view name;     // as --method spells it
   std::string_view summary;  // one line for --help and docs
   FillFunction run;
+  bool needs_wing_set = true;  // false: fills any capture, roles or not (the spline)
 };
 
 // Every fill method, the paper's first.

@@ -15,6 +15,17 @@ namespace papilio::io {
 // right/left pair is assigned, a warning says so when they look swapped against the flight direction.
 Status assign_roles(Capture& capture, const MarkerMap& map, bool guess);
 
+// False for a marker with solved samples (a Motive rigid body, bone or their solved markers):
+// its position is the capture software's, so it is never given a role by guessing (the marker
+// map may still name it).
+bool is_guessable(const Capture& capture, std::size_t marker);
+
+// For an error when a stage needs roles the capture lacks: every marker (the first 12) with its
+// role ("none", or "none, solved: never guessed"), then how to name them. E.g. "markers: 'a'
+// (thorax), 'Unlabeled 1000' (none); name them with --thorax NAME --right-wing NAME --left-wing
+// NAME (or --markers-map FILE.json)".
+std::string describe_roles(const Capture& capture);
+
 // The role a marker name suggests, case-insensitive ("thorax", "body", "T", "RW", "right",
 // "LWD", "left_wing_ventral", "Subject:R" ...); Role::other when it suggests none.
 Role role_from_marker_name(std::string_view name);
