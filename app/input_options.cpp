@@ -20,9 +20,23 @@ constexpr std::array<std::pair<const char*, Role>, 7> k_role_flags{{
 }  // namespace
 
 void add_input_options(CLI::App* sub, InputOptions& options) {
-  sub->add_option("--format", options.format, "input format: txt, tsv, csv, vicon, trc, c3d (default: by extension)")
+  sub->add_option("--format", options.format,
+                  "input format: txt, tsv, csv, vicon, motive, dltdv, anipose, dlc3d, trc, c3d, layout (default: by "
+                  "extension and first line)")
       ->group("Input");
-  sub->add_option("--rate", options.rate_hz, "capture rate in Hz, overriding the file's (txt default 500)")
+  sub->add_option("--rate", options.rate_hz,
+                  "capture rate in Hz, overriding the file's (txt default 500; DLTdv, Anipose, DeepLabCut need it)")
+      ->group("Input");
+  sub->add_option("--up-axis", options.up_axis,
+                  "the file's up axis, turned to papilio's +z: +x, -x, +y, -y, +z, -z (default: the format's; Motive +y)")
+      ->type_name("AXIS")
+      ->group("Input");
+  sub->add_option("--units", options.units, "the file's length unit: mm, cm, m (default: what the file says, else mm)")
+      ->type_name("UNIT")
+      ->group("Input");
+  sub->add_option("--layout", options.layout,
+                  "JSON layout of any delimited table (papilio inspect FILE prints a guessed one)")
+      ->type_name("FILE")
       ->group("Input");
   for (const auto& [flag, role] : k_role_flags)
     sub->add_option(flag, options.roles.get(role), std::string("marker name with the role ") + std::string(to_string(role)))
@@ -39,6 +53,9 @@ Expected<io::ReadOptions> to_read_options(const InputOptions& options) {
   io::ReadOptions read;
   read.format = options.format;
   read.rate_hz = options.rate_hz;
+  read.up_axis = options.up_axis;
+  read.units = options.units;
+  if (options.layout) read.layout = *options.layout;
   read.guess_roles = !options.no_guess;
   if (options.markers_map) {
     PAPILIO_TRY(read.roles, io::MarkerMap::from_json_file(*options.markers_map));

@@ -42,9 +42,29 @@ std::string mirror_text(const fill::MirrorReport& r) {
          fmt::format(" ({:.0f}% of frames)\n", 100.0 * r.mirrored_share());
 }
 
+// A table no format reads: its guessed layout on stdout (or in the JSON), the reading error after.
+Status print_guessed_layout(const InspectArgs& args, const io::TableLayout& layout, const Error& error) {
+  const nlohmann::ordered_json guess = layout.to_json();
+  if (!args.json_out) std::cout << guess.dump(2) << '\n';
+  else {
+    nlohmann::ordered_json json{{"format", nullptr}, {"source", args.input}, {"error", error.message},
+                                {"guessed_layout", guess}};
+    PAPILIO_CHECK(write_file_atomic(*args.json_out, json_text(json, 2) + "\n"));
+  }
+  const std::string where = args.json_out && *args.json_out != "-" ? "in " + *args.json_out : "on stdout";
+  return Error{error.code, error.message + "; the layout " + where + " is a guess: save it, check it, then read the "
+                                           "file with --layout FILE.json"};
+}
+
 Status run_inspect(const InspectArgs& args) {
   PAPILIO_TRY(const io::ReadOptions options, to_read_options(args.input_options));
-  PAPILIO_TRY(const Capture capture, io::read_capture(args.input, options));
+  auto read = io::read_capture(args.input, options);
+  if (!read) {
+    if (const auto layout = io::guess_unknown_table(args.input, options))
+      return print_guessed_layout(args, *layout, read.error());
+    return read.error();
+  }
+  const Capture capture = std::move(*read);
   const io::CaptureSummary summary = io::summarize(capture);
   const auto mirror = mirror_of(capture);
   print_warnings(summary.warnings);

@@ -7,13 +7,13 @@
 #include <chrono>
 #include <exception>
 #include <mutex>
-#include <set>
 #include <thread>
 
 #include <fmt/core.h>
 
 #include <papilio/core/atomic_file.hpp>
 #include <papilio/core/json_text.hpp>
+#include <papilio/io/format_registry.hpp>
 #include <papilio/report/flight_report.hpp>
 
 #include "pipeline/detail/output_names.hpp"
@@ -24,13 +24,18 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+// A file whose extension names a format of io::format_table(), except the files papilio reads
+// beside a capture: fill-record sidecars and DLTdv residual files (NAMExyzres.csv).
 bool is_capture_file(const fs::path& path) {
-  static const std::set<std::string> k_extensions = {".txt", ".tsv", ".csv", ".trc", ".c3d"};
-  const std::string name = path.filename().string();
-  if (name.size() > 9 && name.ends_with(".fill.tsv")) return false;
+  std::string name = path.filename().string();
+  std::transform(name.begin(), name.end(), name.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+  if ((name.size() > 9 && name.ends_with(".fill.tsv")) || name.ends_with("xyzres.csv")) return false;
   std::string ext = path.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
-  return k_extensions.count(ext) > 0;
+  if (ext.size() < 2) return false;
+  ext = name.substr(name.size() - ext.size() + 1);
+  for (const io::FormatEntry& format : io::format_table())
+    if (!format.extension.empty() && format.extension == ext) return true;
+  return false;
 }
 
 bool has_glob_chars(const std::string& s) { return s.find_first_of("*?[") != std::string::npos; }
@@ -101,6 +106,7 @@ Status load_previous(const fs::path& json_path, BatchFileResult& file) {
   if (j.is_discarded() || !j.is_object() || !j.contains("columns") || !j["columns"].is_object())
     return bad_data(fmt::format("{}: not a papilio flight summary", json_path.string()));
   file.flight = j.value("flight", nlohmann::ordered_json());
+  file.format = j.value("format", std::string());
   for (const auto& [key, value] : j["columns"].items())
     file.columns.push_back({key, value.is_number() ? std::optional<double>(value.get<double>()) : std::nullopt});
   return {};
@@ -110,12 +116,13 @@ Status process_file(const BatchOptions& options, BatchFileResult& file) {
   const auto outputs = planned_outputs(options.out_dir, file.stem, options.report);
   for (const auto& out : outputs) PAPILIO_CHECK(check_not_same_file(file.input, out));
   PAPILIO_TRY(Capture raw, io::read_capture(file.input, options.read));
+  file.format = raw.metadata["format"];
   PAPILIO_TRY(ProcessResult processed, process(raw, options.process));
   PAPILIO_TRY(const auto flight, analyze::analyze_flight(processed.capture, file.input.string(), options.analyze));
   file.columns = analyze::table_columns(flight.metrics);
   file.flight = analyze::flight_json(flight.metrics);
   PAPILIO_CHECK(io::write_capture(outputs[0], processed.capture, io::WriteOptions{"csv"}));
-  nlohmann::ordered_json record = {{"input", file.input.string()}, {"flight", file.flight},
+  nlohmann::ordered_json record = {{"input", file.input.string()}, {"format", file.format}, {"flight", file.flight},
                                    {"columns", columns_json(file.columns)},
                                    {"process", summary_json(processed, options.process)}};
   PAPILIO_CHECK(write_file_atomic(outputs[1], json_text(record, 2) + "\n"));

@@ -47,7 +47,7 @@ nlohmann::ordered_json batch_summary_json(const BatchResult& result, const Batch
     nlohmann::ordered_json outputs = nlohmann::ordered_json::array();
     for (const auto& o : f.outputs) outputs.push_back(o.string());
     files.push_back({{"input", f.input.string()}, {"status", to_string(f.status)}, {"message", f.message},
-                     {"outputs", outputs}, {"seconds", f.seconds}});
+                     {"format", f.format}, {"outputs", outputs}, {"seconds", f.seconds}});
     if (f.status == BatchStatus::failed) failed.push_back(f.input.string());
     else if (!f.flight.is_null()) flights.push_back(f.flight);
   }

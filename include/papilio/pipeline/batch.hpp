@@ -33,7 +33,8 @@ struct BatchOptions {
 
 // Expands files, folders (their capture files, recursively, sorted) and globs (* ? [..] in the file
 // name part) into a sorted, de-duplicated list. A folder keeps files whose extension names a
-// format (txt tsv csv trc c3d); `.fill.tsv` sidecars are never inputs. Fails (usage) on a pattern
+// format of io::format_table() (txt tsv csv trc c3d; every CSV format is .csv); `.fill.tsv`
+// sidecars and DLTdv `*xyzres.csv` residual files are never inputs. Fails (usage) on a pattern
 // that matches nothing or a path that does not exist, naming it.
 Expected<std::vector<std::filesystem::path>> expand_inputs(const std::vector<std::string>& patterns);
 
@@ -45,6 +46,7 @@ struct BatchFileResult {
   std::string stem;                               // output names: OUT/STEM.processed.csv ...
   BatchStatus status = BatchStatus::failed;
   std::string message;                            // the error for failed files
+  std::string format;                             // the reader's format name ("motive", ...); "" unread
   std::vector<std::filesystem::path> outputs;
   std::vector<analyze::Column> columns;           // analyze::table_columns (also when skipped)
   nlohmann::ordered_json flight;                  // analyze::flight_json (also when skipped)
@@ -77,7 +79,7 @@ struct BatchResult {
 Expected<BatchResult> run_batch(const std::vector<std::filesystem::path>& inputs, const BatchOptions& options,
                                 const BatchProgressFn& progress = {});
 
-// {"files": [{"input", "status", "message", "outputs", "seconds"}], "flights": [flight_json...],
+// {"files": [{"input", "status", "message", "format", "outputs", "seconds"}], "flights": [flight_json...],
 //  "n_ok", "n_skipped", "n_failed", "failed": [inputs], "parameters": {...}}.
 nlohmann::ordered_json batch_summary_json(const BatchResult& result, const BatchOptions& options);
 // One row per file: input, status, message, then every kinematics column (empty when failed).
