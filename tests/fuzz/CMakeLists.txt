@@ -2,7 +2,7 @@
 # scripts/fuzz). Built only with PAPILIO_FUZZ=ON (preset asan: clang-16, ASan + UBSan).
 # Each harness is one small .cpp calling a function of fuzz_support.hpp, which the regression test
 # tests/unit/io/fuzz_regressions_test.cpp calls too on every file of tests/fuzz/regressions/.
-set(papilio_fuzz_harnesses txt tsv csv vicon trc c3d process)
+set(papilio_fuzz_harnesses txt tsv csv vicon motive dltdv anipose dlc3d layout trc c3d process)
 foreach(name IN LISTS papilio_fuzz_harnesses)
   add_executable(fuzz_${name} ${name}_fuzz.cpp)
   target_include_directories(fuzz_${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)

@@ -15,6 +15,7 @@
 #include <papilio/io/format_registry.hpp>
 #include <papilio/io/inspect.hpp>
 #include <papilio/io/roles.hpp>
+#include <papilio/io/table_layout.hpp>
 #include <papilio/pipeline/process.hpp>
 
 namespace papilio::fuzz {
@@ -29,13 +30,15 @@ inline std::string_view as_bytes(const std::uint8_t* data, std::size_t size) {
 }
 
 // What the reader's output feeds downstream without a file: inspect's summary (text and JSON) and
-// the same format's writer (which may refuse the capture with an error). JSON is dumped as the
+// the same format's writer (which may refuse the capture with an error), papilio CSV's for the
+// formats papilio only reads. JSON is dumped as the
 // CLI dumps it (app/commands/inspect.cpp, process.cpp: bytes that are not UTF-8 become U+FFFD).
 inline void exercise_capture(const Capture& capture, const io::FormatEntry& format) {
   const io::CaptureSummary summary = io::summarize(capture);
   (void)io::to_text(summary);
   (void)io::to_json(summary).dump(2, ' ', false, nlohmann::json::error_handler_t::replace);
-  if (auto written = format.format(capture)) (void)written->size();
+  const io::FormatEntry& writer = format.format ? format : *io::find_format("csv");
+  if (auto written = writer.format(capture)) (void)written->size();
 }
 
 enum class Outcome {
@@ -51,15 +54,46 @@ inline Outcome rejection(const Error& error) {
   return named && error.message.find('\n') == std::string::npos ? Outcome::rejected : Outcome::bad_message;
 }
 
-// One reader (a name of io::format_table(): txt, tsv, csv, vicon, trc, c3d) on `bytes`: its
-// sniffer on the first 4 KB, its parser, then exercise_capture on success.
+inline io::ParseContext fuzz_context(std::optional<double> rate_hz = std::nullopt) {
+  io::ParseContext context;
+  context.source = std::string(k_source);
+  context.rate_hz = rate_hz;
+  return context;
+}
+
+// The readers of files that state no rate: fuzzed with --rate 100, else they stop at the header.
+inline bool needs_rate(std::string_view format_name) {
+  return format_name == "dltdv" || format_name == "anipose" || format_name == "dlc3d";
+}
+
+// One reader (a name of io::format_table(): txt, tsv, csv, vicon, motive, dltdv, anipose, dlc3d,
+// trc, c3d) on `bytes`: its sniffer on the first 4 KB, its parser and the conversion into
+// papilio's frame (io::parse_capture), then exercise_capture on success.
 inline Outcome fuzz_reader(std::string_view format_name, std::string_view bytes) {
   const io::FormatEntry* format = io::find_format(format_name);
   if (format == nullptr) return Outcome::bad_message;
   if (format->sniff) (void)format->sniff(bytes.substr(0, 4096));
-  auto capture = format->parse(bytes, std::string(k_source), std::nullopt);
+  const auto rate_hz = needs_rate(format_name) ? std::optional<double>(100.0) : std::nullopt;
+  auto capture = io::parse_capture(*format, bytes, fuzz_context(rate_hz));
   if (!capture) return rejection(capture.error());
   exercise_capture(*capture, *format);
+  return Outcome::accepted;
+}
+
+// The layout reader on `bytes` with the layout guessed from them (what `inspect` prints for an
+// unknown table), its JSON written and read back first: the guess, the layout JSON and the reader.
+inline Outcome fuzz_layout(std::string_view bytes) {
+  const io::TableLayout guess = io::guess_layout(bytes);
+  (void)guess.to_json().dump(2, ' ', false, nlohmann::json::error_handler_t::replace);
+  auto layout = io::TableLayout::from_json(nlohmann::json::parse(guess.to_json().dump(-1, ' ', false,
+                                                                 nlohmann::json::error_handler_t::replace)),
+                                           std::string(k_source));
+  if (!layout) return rejection(layout.error());
+  io::ParseContext context = fuzz_context(100.0);
+  context.layout = std::move(*layout);
+  auto capture = io::parse_capture(*io::find_format("layout"), bytes, context);
+  if (!capture) return rejection(capture.error());
+  exercise_capture(*capture, *io::find_format("layout"));
   return Outcome::accepted;
 }
 
@@ -73,7 +107,7 @@ inline Outcome fuzz_process(std::string_view bytes) {
   const std::string_view head = bytes.substr(0, 4096);
   auto chosen = io::choose_reader(std::string(k_source), "", head, std::nullopt);
   const io::FormatEntry* format = chosen ? *chosen : io::find_format("txt");
-  auto capture = format->parse(bytes, std::string(k_source), std::nullopt);
+  auto capture = io::parse_capture(*format, bytes, fuzz_context());
   if (!capture) return rejection(capture.error());
   if (capture->n_frames() > k_process_max_frames || capture->n_markers() > k_process_max_markers)
     return Outcome::rejected;
@@ -84,6 +118,14 @@ inline Outcome fuzz_process(std::string_view bytes) {
   const auto json = pipeline::summary_json(*result, pipeline::ProcessOptions{});
   (void)json.dump(2, ' ', false, nlohmann::json::error_handler_t::replace);
   return Outcome::accepted;
+}
+
+// What the harness named `harness` (tests/fuzz/<harness>_fuzz.cpp, the folders of
+// tests/fuzz/regressions/) does with `bytes`.
+inline Outcome fuzz_harness(std::string_view harness, std::string_view bytes) {
+  if (harness == "process") return fuzz_process(bytes);
+  if (harness == "layout") return fuzz_layout(bytes);
+  return fuzz_reader(harness, bytes);
 }
 
 // The harness verdict: abort (a libFuzzer finding, the input saved) on a broken error contract.

@@ -34,12 +34,14 @@ void seed_from(const fs::path& out, const fs::path& file) {
   if (!format) return;
   const std::string stem = file.stem().string();
   put(out / std::string((*format)->name), stem + "." + ext, *bytes);  // rejected files are seeds too
-  auto capture = (*format)->parse(*bytes, file.string(), std::nullopt);
+  io::ParseContext context;
+  context.source = file.string();
+  auto capture = io::parse_capture(**format, *bytes, context);
   if (!capture) return;
   if (capture->n_frames() <= fuzz::k_process_max_frames && capture->n_markers() <= fuzz::k_process_max_markers)
     put(out / "process", stem + "." + ext, *bytes);
   for (const io::FormatEntry& writer : io::format_table()) {
-    if (&writer == *format) continue;
+    if (&writer == *format || writer.format == nullptr) continue;
     if (auto text = writer.format(*capture)) put(out / std::string(writer.name), stem + "." + std::string(writer.extension), *text);
   }
 }

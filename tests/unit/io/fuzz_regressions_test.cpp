@@ -34,7 +34,7 @@ std::vector<SavedInput> saved_inputs() {
 
 Outcome replay(const SavedInput& input) {
   const std::string bytes = test::read_text(input.file);
-  return input.harness == "process" ? fuzz_process(bytes) : fuzz_reader(input.harness, bytes);
+  return fuzz_harness(input.harness, bytes);
 }
 
 TEST(FuzzRegressions, EverySavedInputIsAcceptedOrCleanlyRejected) {

@@ -25,7 +25,10 @@ const std::vector<std::string> k_files = {
 
 void expect_graceful(const std::string& bytes, const std::string& what) {
   for (const FormatEntry& format : format_table()) {
-    const auto result = format.parse(bytes, "fuzz", std::nullopt);
+    ParseContext context;
+    context.source = "fuzz";
+    context.rate_hz = 100.0;  // the formats without a rate get past their header
+    const auto result = parse_capture(format, bytes, context);
     if (result) continue;
     EXPECT_EQ(result.error().message.rfind("fuzz", 0), 0u) << what << " " << format.name << ": " << result.error().message;
     EXPECT_EQ(result.error().message.find('\n'), std::string::npos) << what << " " << format.name;
