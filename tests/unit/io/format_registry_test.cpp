@@ -60,3 +60,67 @@ TEST(FormatRegistry, ViconWriterChosenByFormatName) {
 
 }  // namespace
 }  // namespace papilio::io
+
+namespace papilio::io {
+namespace {
+
+TEST(FormatRegistry, EveryCsvLayoutIsToldApartByItsFirstLine) {
+  const std::pair<const char*, const char*> cases[] = {
+      {"Format Version,1.23,Take Name,a\n", "motive"},
+      {",Type,Marker,Marker,Marker\n", "motive"},
+      {"pt1_X,pt1_Y,pt1_Z,\n", "dltdv"},
+      {"a_x,a_y,a_z,a_error,a_ncams,a_score,fnum\n", "anipose"},
+      {"scorer,DLC,DLC,DLC\n", "dlc3d"},
+      {"frame,time,a_x,a_y,a_z,a_fill,a_error_mm\n", "csv"},
+      {"Trajectories\n100\n", "vicon"},
+  };
+  for (const auto& [head, name] : cases) {
+    const auto chosen = choose_reader("a.csv", "csv", head, std::nullopt);
+    ASSERT_TRUE(chosen) << head;
+    EXPECT_EQ((*chosen)->name, name) << head;
+  }
+  const auto unknown = choose_reader("a.csv", "csv", "x;y;z\n", std::nullopt);
+  ASSERT_FALSE(unknown);
+  EXPECT_NE(unknown.error().message.find("OptiTrack Motive CSV"), std::string::npos);
+  EXPECT_NE(unknown.error().message.find("papilio inspect FILE prints a guessed layout"), std::string::npos);
+}
+
+TEST(FormatRegistry, FormatsReadOnlyAreRefusedAsOutputs) {
+  const auto motive = choose_writer("out.csv", "csv", std::string("motive"));
+  ASSERT_FALSE(motive);
+  EXPECT_EQ(motive.error().code, ErrorCode::usage);
+  EXPECT_NE(motive.error().message.find("reads this format but does not write it"), std::string::npos);
+  EXPECT_EQ((*choose_writer("out.csv", "csv", std::nullopt))->name, "csv");  // still papilio CSV
+}
+
+TEST(FormatRegistry, SolvedSamplesSurviveEveryFillRecord) {
+  Capture c = test::flapping_capture(20, 100.0);
+  for (std::size_t f = 0; f < 20; ++f) c.set_fill(f, 0, FillMethod::solved);
+  for (const char* ext : {"csv", "txt", "c3d"}) {
+    TempDir dir;
+    const auto path = dir / (std::string("out.") + ext);
+    ASSERT_TRUE(write_capture(path, c)) << ext;
+    const auto back = read_capture(path);
+    ASSERT_TRUE(back) << ext << ": " << back.error().message;
+    EXPECT_EQ(back->fill(5, 0), FillMethod::solved) << ext;
+    EXPECT_EQ(back->fill(5, 1), FillMethod::measured) << ext;
+  }
+}
+
+TEST(FormatRegistry, ReadOptionsRejectBadAxesUnitsAndLayoutWithFormat) {
+  ReadOptions o;
+  o.up_axis = "+w";
+  EXPECT_EQ(o.validate().error().code, ErrorCode::usage);
+  o = {};
+  o.units = "furlong";
+  EXPECT_EQ(o.validate().error().code, ErrorCode::usage);
+  o = {};
+  o.layout = "l.json";
+  o.format = "csv";
+  EXPECT_EQ(o.validate().error().code, ErrorCode::usage);
+  o.format = "layout";
+  EXPECT_TRUE(o.validate());
+}
+
+}  // namespace
+}  // namespace papilio::io
