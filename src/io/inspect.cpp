@@ -84,8 +84,11 @@ std::optional<TableLayout> guess_unknown_table(const std::filesystem::path& path
   if (!head || head->empty()) return std::nullopt;
   std::string ext = path.extension().string();
   if (!ext.empty()) ext.erase(0, 1);
-  if (choose_reader(path.string(), ext, std::string_view(*head).substr(0, 4096), std::nullopt)) return std::nullopt;
+  const auto chosen = choose_reader(path.string(), ext, std::string_view(*head).substr(0, 4096), std::nullopt);
   TableLayout layout = guess_layout(*head);
+  // A format told by content matched; one told by extension alone (txt) failed: a table with a
+  // header line is not dataset text, a headerless one is a damaged dataset file.
+  if (chosen && ((*chosen)->sniff || layout.header_line == 0)) return std::nullopt;
   if (layout.markers.empty()) return std::nullopt;
   return layout;
 }

@@ -116,6 +116,19 @@ TEST(CliForeignFormats, InspectOnAnUnknownTablePrintsALayoutThatReadsIt) {
   EXPECT_TRUE(has(read.out, "layout format, 500 Hz, 3 frames")) << read.out;
 }
 
+TEST(CliForeignFormats, InspectGuessesATxtTableWithAHeaderButNotADamagedDatasetFile) {
+  TempDir dir;
+  write_text(dir / "lab.txt", "frame\tT.X\tT.Y\tT.Z\n1\t1\t2\t3\n2\t1\t2\t3\n");
+  const CliResult guess = run_papilio({"inspect", (dir / "lab.txt").string()});
+  EXPECT_EQ(guess.exit_code, 1);
+  const auto layout = nlohmann::json::parse(guess.out);
+  EXPECT_EQ(layout["delimiter"], "\t");
+  EXPECT_EQ(layout["frame_column"], "frame");
+  EXPECT_EQ(layout["markers"][0]["name"], "T");
+  write_text(dir / "bad.txt", "1 2 3 4 5 6 7 8 9\n1 2 3\n");
+  EXPECT_TRUE(run_papilio({"inspect", (dir / "bad.txt").string()}).out.empty());
+}
+
 TEST(CliForeignFormats, DltdvNeedsARate) {
   TempDir dir;
   write_text(dir / "trialxyzpts.csv", "pt1_X,pt1_Y,pt1_Z\n1,2,3\n");

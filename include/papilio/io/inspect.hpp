@@ -47,9 +47,10 @@ nlohmann::json to_json(const CaptureSummary& summary);
 // Human-readable, several lines (no warnings: the CLI prints those on stderr).
 std::string to_text(const CaptureSummary& summary);
 
-// For `inspect` on a file that no format reads (no --format or --layout given): a layout guessed
-// from its first 64 KiB when some format's detection fails and the file looks like a table with
-// markers (io/table_layout.hpp); none otherwise.
+// For `inspect` on a file that no format read (call it after read_capture failed; none when
+// --format or --layout was given): a layout guessed from its first 64 KiB (io/table_layout.hpp)
+// when no format's detection matched it, or when only its extension chose the format (.txt) and
+// it has a header line; and only when the guess found markers. None otherwise.
 std::optional<TableLayout> guess_unknown_table(const std::filesystem::path& path, const ReadOptions& options);
 
 }  // namespace papilio::io
