@@ -18,13 +18,14 @@ constexpr double k_max_body_cost = 3.0;
 constexpr double k_ambiguity_nats = 5.0;
 constexpr std::size_t k_min_run_without_ends = 5;
 constexpr double k_side_scale_mm = 3.0;
+constexpr double k_distance_margin_mm = 5.0;
 
 struct Target {
   std::size_t marker = 0;
   double side = 0.0;  // +1 right, -1 left, 0 thorax
   bool is_thorax = false;
   double accel_mm = 1.0;
-  double distance_mm = k_nan, distance_sigma_mm = 2.0;
+  double distance_low_mm = k_nan, distance_high_mm = k_nan;  // the marker's 1st and 99th percentiles
 };
 
 struct FragmentRun {
@@ -51,10 +52,15 @@ std::vector<Target> make_targets(const Capture& capture, const RoleSet& roles, c
     Target t{m, side_of(capture.marker(m).role), roles.thorax && *roles.thorax == m};
     t.accel_mm = motion_scale(capture, m, 0.2).accel_mm;
     std::vector<double> d;
-    for (std::size_t f = 0; f < capture.n_frames(); ++f) d.push_back(body.distance_mm(f, capture.position(f, m)));
-    std::vector<double> copy = d;
-    t.distance_mm = median(copy);
-    t.distance_sigma_mm = std::max(2.0, robust_sigma(d));
+    for (std::size_t f = 0; f < capture.n_frames(); ++f) {
+      const double distance = body.distance_mm(f, capture.position(f, m));
+      if (std::isfinite(distance)) d.push_back(distance);
+    }
+    std::sort(d.begin(), d.end());
+    if (!d.empty()) {
+      t.distance_low_mm = d[d.size() / 100];
+      t.distance_high_mm = d[d.size() - 1 - d.size() / 100];
+    }
     targets.push_back(t);
   }
   return targets;
@@ -99,8 +105,9 @@ double body_cost(const BodyFrame& body, const Target& t, std::size_t f, const Ve
   const double d = body.distance_mm(f, x);
   if (!std::isfinite(d)) return 0.0;
   if (t.is_thorax) return std::min(0.5 * std::pow(d / 5.0, 2), 20.0);  // within ~5 mm of the bridged thorax path
-  const double z = (d - t.distance_mm) / t.distance_sigma_mm;
-  double cost = std::min(0.5 * z * z, 10.0);
+  // Anywhere in the marker's own range of distances is free; beyond it, 5 mm costs half a nat.
+  const double outside = std::max({0.0, t.distance_low_mm - d, d - t.distance_high_mm});
+  double cost = std::isfinite(outside) ? std::min(0.5 * std::pow(outside / k_distance_margin_mm, 2), 10.0) : 0.0;
   const double lateral = body.lateral_mm(f, x);
   if (std::isfinite(lateral) && t.side != 0.0) cost += std::min(std::max(0.0, -t.side * lateral) / k_side_scale_mm, 15.0);
   return cost;

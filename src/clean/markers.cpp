@@ -65,10 +65,8 @@ std::size_t exchange_samples(Capture& capture, std::size_t frame, std::size_t a,
   const Sample sa = take(capture, frame, a), sb = take(capture, frame, b);
   const bool a_seen = sa.p.allFinite(), b_seen = sb.p.allFinite();
   if (!a_seen && !b_seen) return 0;
-  put(capture, frame, a, sb);
+  put(capture, frame, a, sb);  // the fill record travels with its sample
   put(capture, frame, b, sa);
-  if (!a_seen) capture.set_fill(frame, a, FillMethod::missing);
-  if (!b_seen) capture.set_fill(frame, b, FillMethod::missing);
   capture.clean.set(frame, a, CleanKind::relabelled, capture.marker(b).name, sa.p);
   capture.clean.set(frame, b, CleanKind::relabelled, capture.marker(a).name, sb.p);
   return 2;

@@ -22,6 +22,7 @@ constexpr double k_one_sided_floor = 1.5;     // extrapolating fits need 1.5 x t
 constexpr double k_step_tolerance_mm = 3.0;   // a run this close to one side's extrapolation is a step,
 constexpr double k_step_ratio = 0.35;         // or this much closer to it than to the other side's
 constexpr std::size_t k_side_points = 4;
+constexpr std::size_t k_max_spike_frames = 3;  // a ghost lasts 1-3 frames; a longer run is something else
 
 // Least-squares weights predicting the centre from the neighbours a mask selects: a quadratic
 // through all of them when both sides have two or more, else a line through the nearest three.
@@ -85,6 +86,10 @@ struct Track {
   std::vector<double> residual_mm;  // NaN where not testable
   std::vector<double> gain;
   std::vector<char> one_sided;
+  // The pair test: sample f and f + 1 each against a fit without both; the smaller of the two
+  // residual / gain (both must be off), with the one-sidedness of the worse fit.
+  std::vector<double> pair_z_mm, pair_gain;
+  std::vector<char> pair_one_sided;
   bool seen(std::ptrdiff_t f) const { return f >= 0 && std::size_t(f) < x.size() && x[std::size_t(f)].allFinite(); }
 };
 
@@ -96,27 +101,58 @@ Track load_track(const Capture& capture, std::size_t marker) {
   t.residual_mm.assign(capture.n_frames(), k_nan);
   t.gain.assign(capture.n_frames(), 1.0);
   t.one_sided.assign(capture.n_frames(), 0);
+  t.pair_z_mm.assign(capture.n_frames(), k_nan);
+  t.pair_gain.assign(capture.n_frames(), 1.0);
+  t.pair_one_sided.assign(capture.n_frames(), 0);
   return t;
 }
 
+Vector3d predict(const Track& t, std::size_t f, const Kernel& k) {
+  Vector3d prediction = Vector3d::Zero();
+  for (int b = 0; b < 2 * k_half; ++b)
+    if (k.w[std::size_t(b)] != 0.0) prediction += k.w[std::size_t(b)] * t.x[std::size_t(std::ptrdiff_t(f) + neighbour_offset(b))];
+  return prediction;
+}
+
+unsigned neighbour_mask(const Track& t, std::size_t f) {
+  unsigned mask = 0;
+  for (int b = 0; b < 2 * k_half; ++b) {
+    const auto g = std::ptrdiff_t(f) + neighbour_offset(b);
+    if (t.seen(g) && !t.flagged[std::size_t(g)]) mask |= 1u << b;
+  }
+  return mask;
+}
+
+// Two adjacent samples off together (a 2-frame ghost) prop each other up in the one-sample fits;
+// each is fitted here without the other. The pair's residual is the smaller of the two.
+void compute_pair_residuals(Track& t) {
+  constexpr unsigned next_bit = 1u << k_half, previous_bit = 1u << (k_half - 1);
+  for (std::size_t f = 0; f + 1 < t.x.size(); ++f) {
+    t.pair_z_mm[f] = k_nan;
+    if (!t.x[f].allFinite() || !t.x[f + 1].allFinite() || t.flagged[f] || t.flagged[f + 1]) continue;
+    const Kernel& a = kernels()[neighbour_mask(t, f) & ~next_bit];
+    const Kernel& b = kernels()[neighbour_mask(t, f + 1) & ~previous_bit];
+    if (!a.valid || !b.valid) continue;
+    const double ra = (t.x[f] - predict(t, f, a)).norm(), rb = (t.x[f + 1] - predict(t, f + 1, b)).norm();
+    const bool a_smaller = ra / a.gain < rb / b.gain;
+    t.pair_z_mm[f] = a_smaller ? ra : rb;
+    t.pair_gain[f] = a_smaller ? a.gain : b.gain;
+    t.pair_one_sided[f] = a.one_sided || b.one_sided;
+  }
+}
+
+// Each sample against its present, unflagged neighbours.
 void compute_residuals(Track& t) {
   for (std::size_t f = 0; f < t.x.size(); ++f) {
     t.residual_mm[f] = k_nan;
     if (!t.x[f].allFinite()) continue;
-    unsigned mask = 0;
-    for (int b = 0; b < 2 * k_half; ++b) {
-      const auto g = std::ptrdiff_t(f) + neighbour_offset(b);
-      if (t.seen(g) && !t.flagged[std::size_t(g)]) mask |= 1u << b;
-    }
-    const Kernel& k = kernels()[mask];
+    const Kernel& k = kernels()[neighbour_mask(t, f)];
     if (!k.valid) continue;
-    Vector3d prediction = Vector3d::Zero();
-    for (int b = 0; b < 2 * k_half; ++b)
-      if (k.w[std::size_t(b)] != 0.0) prediction += k.w[std::size_t(b)] * t.x[std::size_t(std::ptrdiff_t(f) + neighbour_offset(b))];
-    t.residual_mm[f] = (t.x[f] - prediction).norm();
+    t.residual_mm[f] = (t.x[f] - predict(t, f, k)).norm();
     t.gain[f] = k.gain;
     t.one_sided[f] = k.one_sided;
   }
+  compute_pair_residuals(t);
 }
 
 // Median of residual / gain over the unflagged samples of each block.
@@ -153,11 +189,19 @@ std::vector<double> excess(const Track& t, const CleanOptions& options) {
     const double floor = options.spike_floor_mm * (t.one_sided[f] ? k_one_sided_floor : 1.0);
     if (std::isfinite(r) && r > floor && r / t.gain[f] > options.spike_threshold * scale)
       z[f] = r / t.gain[f] / std::max(scale, 1e-9);
+    // The pair test marks both samples of the pair.
+    const double pr = t.pair_z_mm[f];
+    const double pair_floor = options.spike_floor_mm * (t.pair_one_sided[f] ? k_one_sided_floor : 1.0);
+    if (std::isfinite(pr) && pr > pair_floor && pr / t.pair_gain[f] > options.spike_threshold * scale) {
+      const double pz = pr / t.pair_gain[f] / std::max(scale, 1e-9);
+      z[f] = std::max(z[f], pz);
+      if (f + 1 < z.size()) z[f + 1] = std::max(z[f + 1], pz);
+    }
   }
   return z;
 }
 
-// One round: flags stay while still over (or untestable); a new flag goes only to the sample
+// One round: flags stay while still over; a new flag goes only to the sample
 // furthest over within +-k_half frames, so one spike cannot condemn its neighbours.
 bool flag_round(Track& t, const CleanOptions& options) {
   compute_residuals(t);
@@ -165,7 +209,7 @@ bool flag_round(Track& t, const CleanOptions& options) {
   std::vector<char> next(t.x.size(), 0);
   for (std::size_t f = 0; f < t.x.size(); ++f) {
     if (t.flagged[f]) {
-      next[f] = z[f] > 0 || !std::isfinite(t.residual_mm[f]);
+      next[f] = z[f] > 0;  // untestable now (its neighbours are flagged or gone): given the benefit of the doubt
       continue;
     }
     if (z[f] <= 0) continue;
@@ -217,7 +261,9 @@ bool is_step(const Track& t, std::size_t first, std::size_t last, const std::vec
 
 // A spike disagrees with the extrapolation from each side; a step in the data (the trajectory
 // continues elsewhere) agrees with one of them. Runs seen from one side only stay flagged when
-// `trust_one_sided`, else they are cleared (a short run between a gap and a swap is not a spike).
+// `trust_one_sided`, else they are cleared (a short run between a gap and a swap is not a spike),
+// and so are runs of 3 frames (a short stretch between two swaps is not a spike either; after
+// the swaps are undone, the pass that trusts one-sided runs takes 3-frame ghosts).
 void clear_steps(Track& t, bool trust_one_sided) {
   for (std::size_t f = 0; f < t.x.size();) {
     if (!t.flagged[f]) {
@@ -227,7 +273,9 @@ void clear_steps(Track& t, bool trust_one_sided) {
     std::size_t e = f;
     while (e + 1 < t.x.size() && t.flagged[e + 1]) ++e;
     const auto left = side_samples(t, f, -1), right = side_samples(t, e, +1);
-    if (left.size() < 2 || right.size() < 2) {
+    if (e - f + 1 > (trust_one_sided ? k_max_spike_frames : k_max_spike_frames - 1)) {
+      std::fill(t.flagged.begin() + std::ptrdiff_t(f), t.flagged.begin() + std::ptrdiff_t(e + 1), 0);
+    } else if (left.size() < 2 || right.size() < 2) {
       if (!trust_one_sided) std::fill(t.flagged.begin() + std::ptrdiff_t(f), t.flagged.begin() + std::ptrdiff_t(e + 1), 0);
     } else if (is_step(t, f, e, left, right)) {
       std::fill(t.flagged.begin() + std::ptrdiff_t(f), t.flagged.begin() + std::ptrdiff_t(e + 1), 0);
@@ -274,7 +322,8 @@ void reject_spikes(Capture& capture, const RoleSet& roles, const CleanOptions& o
   parallel_for(markers.size(), 0, [&](std::size_t i) { tracks[i] = test_marker(capture, markers[i], options, trust_one_sided); });
   for (std::size_t i = 0; i < markers.size(); ++i)
     record_rejections(capture, markers[i], tracks[i], "spike",
-                      fmt::format("off the local quadratic fit of its neighbours (floor {:.1f} mm) by up to",
+                      fmt::format("{}off the local fit of its neighbours (floor {:.1f} mm) by up to",
+                                  trust_one_sided ? "seen from one side (a gap or an end on the other); " : "",
                                   options.spike_floor_mm),
                       report);
 }

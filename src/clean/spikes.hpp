@@ -17,7 +17,8 @@ namespace papilio::clean::detail {
 // r / gain > spike_threshold x scale. Each round keeps the flags still over and flags only the
 // sample furthest over within 5 frames; flagged samples leave their neighbours' fits; rounds repeat
 // until nothing changes (at most 12), so 2-3-frame spikes neither hide each other nor condemn their
-// neighbours. Last, a flagged run whose samples agree (within 3 mm) with the extrapolation of the
+// neighbours. Last, a flagged run longer than 3 frames is not a ghost and is left alone (a stretch
+// between two swaps looks like one), and a flagged run whose samples agree (within 3 mm) with the extrapolation of the
 // four samples on either side is a step in the data, not a spike, and is left alone; a run seen
 // from one side only (a gap or the capture's end on the other) is rejected only when
 // `trust_one_sided`. Markers tested: every labelled marker and every fragment.

@@ -209,6 +209,7 @@ namespace {
 
 constexpr double k_thorax_jump_mm = 12.0;      // a thorax step this long is a fault (it moves ~2.4 mm/frame)
 constexpr std::size_t k_thorax_window = 150;   // frames decoded on each side of a jump
+constexpr double k_thorax_missing_cost = 3.0;  // nats a frame for a thorax track without a sample
 
 // Frame ranges around thorax jumps, merged.
 std::vector<Run> jump_windows(const Capture& capture, std::size_t thorax) {
@@ -236,7 +237,11 @@ void thorax_emission(const Capture& capture, const std::vector<std::size_t>& col
   for (std::size_t f = window.first; f < window.end; ++f)
     for (std::size_t c = 0; c < 3; ++c) {
       const Vector3d p = capture.position(f, columns[c]);
-      if (!p.allFinite()) continue;
+      if (!p.allFinite()) {
+        // The thorax is seldom lost: a labelling must not hide it in a column that is empty here.
+        problem.emission[(f - window.first) * 9 + c] = float(k_thorax_missing_cost);
+        continue;
+      }
       double cost = 0.0;
       for (std::size_t o = 0; o < 3; ++o)
         if (o != c) cost += wing.cost((capture.position(f, columns[o]) - p).norm());

@@ -15,6 +15,7 @@ using Eigen::Vector3d;
 constexpr std::size_t k_clap_half_window = 12;  // a clap is the closest approach within +-12 frames
 constexpr std::size_t k_min_fragment_frames = 5;
 constexpr int k_attempts = 200;
+constexpr std::size_t k_fault_spacing = 5;  // frames between two faults, at least
 
 Status check_rate(double rate, const char* what) {
   if (!(std::isfinite(rate) && rate >= 0 && rate <= 0.2))
@@ -22,12 +23,13 @@ Status check_rate(double rate, const char* what) {
   return {};
 }
 
-// Frames where the wings are closest within +-k_clap_half_window (both seen there).
+// Frames where the wings are closest within +-k_clap_half_window (both seen there), the whole
+// window inside the capture.
 std::vector<std::size_t> clap_frames(const Capture& c, const WingSet& w) {
   std::vector<double> d(c.n_frames());
   for (std::size_t f = 0; f < c.n_frames(); ++f) d[f] = (c.position(f, w.right) - c.position(f, w.left)).norm();
   std::vector<std::size_t> claps;
-  for (std::size_t f = 0; f < c.n_frames(); ++f) {
+  for (std::size_t f = k_clap_half_window; f + k_clap_half_window < c.n_frames(); ++f) {
     if (!std::isfinite(d[f])) continue;
     bool is_min = true;
     for (std::size_t g = f > k_clap_half_window ? f - k_clap_half_window : 0;
@@ -62,9 +64,13 @@ struct Injector {
   std::vector<char> blocked;
   std::mt19937_64 rng;
 
+  // No fault within k_fault_spacing frames of another (two swaps one frame apart would make that
+  // frame a swap of its own).
   bool free(std::size_t first, std::size_t n) const {
     if (first + n > blocked.size()) return false;
-    return std::none_of(blocked.begin() + std::ptrdiff_t(first), blocked.begin() + std::ptrdiff_t(first + n),
+    const std::size_t lo = first > k_fault_spacing ? first - k_fault_spacing : 0;
+    const std::size_t hi = std::min(blocked.size(), first + n + k_fault_spacing);
+    return std::none_of(blocked.begin() + std::ptrdiff_t(lo), blocked.begin() + std::ptrdiff_t(hi),
                         [](char b) { return b != 0; });
   }
   void block(std::size_t first, std::size_t n) { std::fill_n(blocked.begin() + std::ptrdiff_t(first), n, char(1)); }

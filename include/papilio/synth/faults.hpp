@@ -63,7 +63,7 @@ struct FaultLog {
 
 // Injects faults into `capture` (which needs thorax, right_wing and left_wing roles): fragments
 // first (they take measured wing samples out), then swaps, then spikes on measured samples of the
-// labelled markers. Faults never overlap one another. Records the seed and counts in metadata
+// labelled markers. Faults never overlap and keep 5 frames apart. Records the seed and counts in metadata
 // ("faults.*"). Fails (bad_data) when the roles are absent.
 Expected<FaultLog> inject_faults(Capture& capture, const FaultOptions& options);
 

@@ -118,3 +118,21 @@ TEST(CleanSwaps, DorsalAndVentralExchangedWithinAWingAreRestored) {
 
 }  // namespace
 }  // namespace papilio
+
+namespace papilio {
+namespace {
+
+TEST(CleanSwaps, TheFillRecordTravelsWithEveryExchangedSample) {
+  synth::FaultOptions faults;
+  faults.swaps = 3;
+  test::FaultyFlight flight = test::faulty_flight(8, faults, 0.6);
+  Capture cleaned = flight.faulty;
+  ASSERT_TRUE(clean::clean_capture(cleaned));
+  ASSERT_FALSE(cleaned.clean.empty());
+  for (std::size_t m = 0; m < cleaned.n_markers(); ++m)
+    for (std::size_t f = 0; f < cleaned.n_frames(); ++f)
+      EXPECT_EQ(cleaned.is_missing(f, m), cleaned.fill(f, m) == FillMethod::missing) << "marker " << m << " frame " << f;
+}
+
+}  // namespace
+}  // namespace papilio
