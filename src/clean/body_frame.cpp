@@ -10,6 +10,7 @@ namespace {
 using Eigen::Vector3d;
 
 const Vector3d k_unknown = Vector3d::Constant(k_nan);
+constexpr std::size_t k_median_sample = std::size_t(1) << 17;
 
 // The thorax with its inner gaps bridged by straight lines.
 std::vector<Vector3d> bridged_thorax(const Capture& capture, std::size_t thorax) {
@@ -55,6 +56,11 @@ double BodyFrame::distance_mm(std::size_t frame, const Vector3d& p_mm) const { r
 double median(std::vector<double>& values) {
   values.erase(std::remove_if(values.begin(), values.end(), [](double v) { return !std::isfinite(v); }), values.end());
   if (values.empty()) return k_nan;
+  if (values.size() > k_median_sample) {  // a robust scale needs no million values: every k-th
+    const std::size_t stride = values.size() / k_median_sample;
+    for (std::size_t i = 0; i < k_median_sample; ++i) values[i] = values[i * stride];
+    values.resize(k_median_sample);
+  }
   const auto mid = values.begin() + std::ptrdiff_t(values.size() / 2);
   std::nth_element(values.begin(), mid, values.end());
   if (values.size() % 2) return *mid;
@@ -70,7 +76,7 @@ double robust_sigma(std::vector<double>& values) {
 
 MotionScale motion_scale(const Capture& capture, std::size_t marker, double floor_mm) {
   std::vector<double> accel, step;
-  for (std::size_t f = 2; f < capture.n_frames(); ++f) {
+  for (std::size_t f = 2; f < capture.n_frames(); f += stat_stride(capture.n_frames())) {
     const Vector3d x0 = capture.position(f, marker), x1 = capture.position(f - 1, marker);
     if (!x0.allFinite() || !x1.allFinite()) continue;
     step.push_back((x0 - x1).norm());

@@ -35,10 +35,14 @@ class BodyFrame {
 // 1.4826 x the median absolute deviation from the median (a Gaussian's sigma); NaN values are
 // ignored; 0 for fewer than two values. Reorders `values`.
 double robust_sigma(std::vector<double>& values);
-// The median of the finite values (NaN when none). Reorders `values`.
+// The median of the finite values (NaN when none); of more than 131072, the median of 131072 evenly
+// spaced ones (an estimate, for the robust scales of long captures). Reorders `values`.
 double median(std::vector<double>& values);
 
-// Robust per-track scales of the motion: the median length of the velocity-prediction residual
+// The step between the frames a robust statistic visits: at most ~131072 of a long capture.
+inline std::size_t stat_stride(std::size_t n_frames) { return n_frames > 131072 ? n_frames / 131072 : 1; }
+
+// Robust per-track scales of the motion (from frames stat_stride apart): the median length of the velocity-prediction residual
 // |x(f) - 2 x(f-1) + x(f-2)| and of the step |x(f) - x(f-1)| over frames where they are known, mm,
 // each at least `floor_mm`.
 struct MotionScale {

@@ -4,6 +4,7 @@
 #include <cctype>
 #include <cmath>
 #include <numeric>
+#include <optional>
 
 #include <fmt/format.h>
 
@@ -128,23 +129,35 @@ Expected<CleanReport> clean_capture(Capture& capture, const CleanOptions& option
   // Spikes seen from both sides first: the swap decoder then sees clean tracks (a swapped stretch
   // is a step to that test, never a spike). Runs seen from one side only wait until the swaps are
   // undone: a short run between a gap and a swap's edge would look like one.
-  if (options.spikes) detail::reject_spikes(capture, roles, options, false, report);
+  std::vector<std::size_t> tested = roles.labelled;
+  tested.insert(tested.end(), roles.fragments.begin(), roles.fragments.end());
+  std::vector<std::size_t> again;
+  if (options.spikes) again = detail::reject_spikes(capture, tested, options, false, report);
+  std::optional<detail::BodyFrame> frame;
   if (options.swaps) {
     detail::undo_thorax_swaps(capture, roles, options, report);
-    const detail::BodyFrame frame = body();
-    detail::undo_right_left_swaps(capture, roles, frame, options, report);
-    detail::undo_dorsal_ventral_swaps(capture, roles, frame, options, report);
+    frame = body();
+    detail::undo_right_left_swaps(capture, roles, *frame, options, report);
+    detail::undo_dorsal_ventral_swaps(capture, roles, *frame, options, report);
   }
   if (options.spikes) {
-    detail::reject_spikes(capture, roles, options, true, report);
-    if (roles.thorax) detail::reject_far_samples(capture, roles, body(), options, report);
+    // The second pass: markers with runs seen from one side, and markers the swaps changed.
+    for (std::size_t m : tested)
+      if (!capture.clean.marker_entries(m).empty() && std::find(again.begin(), again.end(), m) == again.end())
+        again.push_back(m);
+    const std::size_t before = report.changes.size();
+    detail::reject_spikes(capture, again, options, true, report);
+    const bool thorax_changed = std::any_of(report.changes.begin() + std::ptrdiff_t(before), report.changes.end(),
+                                            [&](const CleanChange& c) { return roles.thorax && c.marker == capture.marker(*roles.thorax).name; });
+    if (!frame || thorax_changed) frame = body();
+    if (roles.thorax) detail::reject_far_samples(capture, roles, *frame, options, report);
   }
   std::vector<std::size_t> placed;
   if (options.fragments && !roles.fragments.empty()) {
     if (!roles.thorax)
       report.warnings.push_back("fragments not joined: no thorax marker to place them against");
     else
-      placed = detail::join_fragments(capture, roles, body(), report);
+      placed = detail::join_fragments(capture, roles, frame ? *frame : body(), report);
   }
   count_samples(report, capture.clean);
   capture.clean = merged(std::move(earlier), capture.clean);

@@ -1,6 +1,8 @@
 #pragma once
 // Spikes (docs/clean.md, "Spikes"): samples that disagree with their neighbours beyond what the
 // marker's own motion allows, and wing samples whose distance to the thorax is far outside its range.
+#include <vector>
+
 #include <papilio/clean/clean.hpp>
 #include <papilio/core/capture.hpp>
 
@@ -21,9 +23,10 @@ namespace papilio::clean::detail {
 // between two swaps looks like one), and a flagged run whose samples agree (within 3 mm) with the extrapolation of the
 // four samples on either side is a step in the data, not a spike, and is left alone; a run seen
 // from one side only (a gap or the capture's end on the other) is rejected only when
-// `trust_one_sided`. Markers tested: every labelled marker and every fragment.
-void reject_spikes(Capture& capture, const RoleSet& roles, const CleanOptions& options, bool trust_one_sided,
-                   CleanReport& report);
+// `trust_one_sided`. Returns the markers where a run was left for being one-sided (without
+// `trust_one_sided`, the ones a second pass must test again).
+std::vector<std::size_t> reject_spikes(Capture& capture, const std::vector<std::size_t>& markers,
+                                       const CleanOptions& options, bool trust_one_sided, CleanReport& report);
 
 // Wings (not the thorax, not fragments): |wing - thorax| further than max(distance_floor_mm,
 // distance_threshold x robust sigma) from the marker's median distance.

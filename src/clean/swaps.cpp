@@ -34,7 +34,8 @@ struct DistanceModel {
 
 DistanceModel distance_model(const Capture& capture, std::size_t marker, const BodyFrame& body) {
   std::vector<double> d;
-  for (std::size_t f = 0; f < capture.n_frames(); ++f) d.push_back(body.distance_mm(f, capture.position(f, marker)));
+  for (std::size_t f = 0; f < capture.n_frames(); f += stat_stride(capture.n_frames()))
+    d.push_back(body.distance_mm(f, capture.position(f, marker)));
   std::vector<double> copy = d;
   DistanceModel model;
   model.centre_mm = median(copy);
@@ -251,7 +252,7 @@ void thorax_emission(const Capture& capture, const std::vector<std::size_t>& col
 
 DistanceModel wing_distances(const Capture& capture, std::size_t thorax, const MarkerPair& pair) {
   std::vector<double> d;
-  for (std::size_t f = 0; f < capture.n_frames(); ++f)
+  for (std::size_t f = 0; f < capture.n_frames(); f += stat_stride(capture.n_frames()))
     for (std::size_t w : {pair.first, pair.second})
       d.push_back((capture.position(f, w) - capture.position(f, thorax)).norm());
   std::vector<double> copy = d;
@@ -267,10 +268,12 @@ void undo_thorax_swaps(Capture& capture, const RoleSet& roles, const CleanOption
   if (!roles.thorax || roles.right_left.empty()) return;
   const std::size_t thorax = *roles.thorax;
   const MarkerPair pair = roles.right_left.front();
+  const std::vector<Run> windows = jump_windows(capture, thorax);
+  if (windows.empty()) return;  // the common case: no thorax jump, nothing to decode
   const std::vector<std::size_t> columns{thorax, pair.first, pair.second};
   const DistanceModel wing = wing_distances(capture, thorax, pair);
   LabelProblem problem = base_problem(capture, columns, options);
-  for (const Run& window : jump_windows(capture, thorax)) {
+  for (const Run& window : windows) {
     thorax_emission(capture, columns, window, wing, problem);
     const std::vector<std::uint8_t> states = decode_labels(capture, problem, window.first, window.end);
     for (const Run& run : state_runs(states)) {
