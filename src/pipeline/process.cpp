@@ -8,6 +8,7 @@
 
 #include <papilio/fill/merge_wings.hpp>
 #include <papilio/fill/registry.hpp>
+#include <papilio/io/roles.hpp>
 
 namespace papilio::pipeline {
 namespace {
@@ -67,6 +68,17 @@ Status check_window_fits(const Capture& capture, const ProcessOptions& options) 
   return {};
 }
 
+// A fill that works on thorax and wings, on a capture without them (a foreign capture whose roles
+// were not guessed): the error says which markers there are and how to name them.
+Status check_fill_roles(const Capture& capture, const ProcessOptions& options) {
+  const fill::FillMethodInfo* method = fill::find_fill_method(options.fill.method);
+  if (method == nullptr || !method->needs_wing_set) return {};
+  const Expected<WingSet> wings = require_wing_set(capture);
+  if (wings) return {};
+  return bad_data(fmt::format("{} (the {} fill works on a thorax and two wings); {}, or use --method spline, which "
+                              "fills any capture", wings.error().message, options.fill.method, io::describe_roles(capture)));
+}
+
 bool has_dorsal_ventral(const Capture& capture) {
   for (const Marker& m : capture.markers())
     if (m.role == Role::right_wing_dorsal || m.role == Role::right_wing_ventral || m.role == Role::left_wing_dorsal ||
@@ -83,6 +95,12 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
 
 Expected<ProcessResult> process(Capture input, const ProcessOptions& options) {
   PAPILIO_CHECK(options.validate());
+  const auto clean_start = std::chrono::steady_clock::now();
+  std::optional<clean::CleanReport> cleaned;
+  if (options.clean_enabled) {
+    PAPILIO_TRY(cleaned, clean::clean_capture(input, options.clean));
+  }
+  const double clean_s = seconds_since(clean_start);
   const auto fill_start = std::chrono::steady_clock::now();
   if (has_dorsal_ventral(input)) {
     fill::MergeOptions merge;
@@ -90,7 +108,9 @@ Expected<ProcessResult> process(Capture input, const ProcessOptions& options) {
     PAPILIO_TRY(input, fill::merge_dorsal_ventral(input, merge));
   }
   PAPILIO_CHECK(check_window_fits(input, options));
-  ProcessResult result{std::move(input), {}, {}, {}};
+  PAPILIO_CHECK(check_fill_roles(input, options));
+  ProcessResult result{std::move(input), std::move(cleaned), {}, {}, {}};
+  result.seconds.clean_s = clean_s;
   PAPILIO_TRY(fill::FillReport report, fill::run_fill(result.capture, options.fill));
   result.notes = std::move(report.notes);
   result.seconds.fill_s = seconds_since(fill_start);
@@ -145,6 +165,7 @@ std::string format_summary(const ProcessResult& result) {
                   : "\n";
   }
   for (const std::string& note : result.notes) out += "note: " + note + "\n";
+  if (result.clean) out += clean::format_report(*result.clean);
   return out;
 }
 
@@ -157,7 +178,8 @@ nlohmann::json summary_json(const ProcessResult& result, const ProcessOptions& o
                        {"still_missing", s.still_missing},
                        {"error_median_mm", error_json(s.error_median_mm)}, {"error_max_mm", error_json(s.error_max_mm)}});
   }
-  const nlohmann::json parameters = {{"method", options.fill.method},
+  const nlohmann::json parameters = {{"clean", options.clean_enabled},
+                                     {"method", options.fill.method},
                                      {"step_m", options.fill.step_m},
                                      {"max_gap_frames", options.fill.max_gap_frames},
                                      {"extrapolate", options.fill.extrapolate},
@@ -165,7 +187,8 @@ nlohmann::json summary_json(const ProcessResult& result, const ProcessOptions& o
                                      {"sg_window", options.smooth.window_frames},
                                      {"sg_order", options.smooth.order}};
   return {{"parameters", parameters}, {"frames", result.capture.n_frames()}, {"markers", markers},
-          {"notes", result.notes}};
+          {"notes", result.notes},
+          {"clean", result.clean ? clean::report_json(*result.clean, options.clean) : nlohmann::json(nullptr)}};
 }
 
 }  // namespace papilio::pipeline

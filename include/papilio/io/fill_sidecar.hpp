@@ -4,8 +4,12 @@
 // capture's frame count); a header row "frame<TAB><m>_fill<TAB><m>_error_mm..." per marker
 // (m = marker name); then one row per frame that needs one (sidecar_row_needed), in frame order:
 // the 0-based frame index, per marker the FillMethod name (measured, missing, spline, symmetry, ...)
-// and the estimated error in mm (nan = not estimated). A frame without a row has the record its
-// values imply: measured where present, missing where NaN, no estimate.
+// and the estimated error in mm (nan = not estimated). When the clean stage changed anything, four
+// more columns per marker follow all the pairs: <m>_clean ("relabelled:LW", "rejected:spike",
+// "fragment:Unlabeled 3", empty when untouched) and <m>_raw_x, _raw_y, _raw_z (the input's
+// coordinates of a changed sample, empty otherwise). Readers ignore other trailing columns. A
+// frame without a row has the record its values imply: measured where present, missing where
+// NaN, no estimate, nothing cleaned.
 #include <string>
 #include <string_view>
 
@@ -17,13 +21,13 @@
 namespace papilio::io {
 
 // True when the sample's record is implied by its value (measured where present, missing where
-// NaN) and no error is estimated.
+// NaN), no error is estimated and the clean stage did not touch it.
 bool sample_record_is_implied(const Capture& capture, std::size_t frame, std::size_t marker);
 // Whether the sidecar writes a row for `frame`: some sample's record is not implied by its value.
 // Rows of frames where every marker is simply measured (or simply missing) are left out. The one
 // place that decides it (a per-sample record added later keeps its rows by extending it).
 bool sidecar_row_needed(const Capture& capture, std::size_t frame);
-// True when no frame needs a row: then no sidecar is written.
+// True when no frame needs a row and nothing was cleaned: then no sidecar is written.
 bool fill_record_is_trivial(const Capture& capture);
 
 std::string format_fill_sidecar(const Capture& capture, const NumberFormat& numbers = {});
