@@ -6,6 +6,8 @@
 #   savgol   the smoothing stage alone (target >= 5x)
 #   parse    papilio's read stage in MB/s of input text (target >= 200 MB/s)
 #   rss      papilio's peak resident memory / the capture's size in doubles (target <= 3x)
+# and, for each synthetic input, the I/O floor: papilio reading and writing the same files with
+# nothing done between (process --no-clean --no-fill --no-smooth), and papilio's time over it.
 # Usage: bash bench/compare.sh [FRAMES...]   default: the shared flights, then 1000000 frames.
 # Large captures are made with `papilio synth` at 500 Hz, the rate of the paper's captures, in pieces
 # of 250k frames (500 s; synth caps a file at 600 s) with different seeds, concatenated. Each
@@ -65,6 +67,10 @@ for n in "${frames[@]}"; do
   done
   rm -f "$work/chunk.txt" "$work/chunk.truth.txt"
   row "synthetic $n frames" "$big" "$n"
+  full_s=$p_s
+  measure "$papilio" process "$big" -o "$work/p.txt" --no-clean --no-fill --no-smooth
+  read -r floor_s _ < "$work/time.txt"
+  "$python" -c "import sys; f, p = map(float, sys.argv[1:]); print(f'  io floor (read + write, nothing between) {f:.2f} s; papilio over it {p - f:.2f} s ({p / max(f, 1e-4):.1f}x the floor)')" "$floor_s" "$full_s"
   # The same input with the paper's method, the fill the reference implements: the stages compared
   # like for like (the default papilio fill does about 20 predictions per gap; docs/performance.md).
   row "  --method paper" "$big" "$n" --method paper

@@ -27,6 +27,7 @@ struct ProcessArgs {
   std::optional<std::string> method, params, json_out;
   std::optional<std::size_t> step_m, sg_window, sg_order, max_gap_frames;
   bool no_smooth = false;
+  bool no_fill = false;
   bool timings = false;
   bool extrapolate = false;
   CleanArgs clean;
@@ -46,6 +47,7 @@ Expected<pipeline::ProcessOptions> process_options(const ProcessArgs& args) {
   if (args.sg_window) options.smooth.window_frames = *args.sg_window;
   if (args.sg_order) options.smooth.order = *args.sg_order;
   options.smooth_enabled = !args.no_smooth;
+  options.fill_enabled = !args.no_fill;
   options.fill.extrapolate = args.extrapolate;
   options.clean = to_clean_options(args.clean);
   if (args.clean.no_clean) options.clean_enabled = false;
@@ -99,6 +101,8 @@ void add_process(CLI::App& app, Action& action) {
                   "leave gaps longer than N frames missing (default 0: fill all, flag gaps longer than a wingbeat)")
       ->type_name("N");
   sub->add_flag("--no-smooth", args->no_smooth, "skip the Savitzky-Golay smoothing");
+  sub->add_flag("--no-fill", args->no_fill,
+                "fill nothing (with --no-smooth --no-clean: read and write only, the I/O floor of bench/compare.sh)");
   sub->add_flag("--timings", args->timings, "print the stage times (read, fill, smooth, write; s) as JSON on stderr");
   sub->add_flag("--extrapolate", args->extrapolate, "also fill before the first / after the last known frame");
   sub->add_option("--params", args->params,

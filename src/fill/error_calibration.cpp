@@ -12,7 +12,7 @@ constexpr double k_quantile = 0.68;
 constexpr double k_floor_mm = 0.01;
 constexpr std::size_t k_min_window_samples = 5;
 constexpr std::size_t k_min_fit_samples = 20;
-constexpr std::size_t k_max_fit_samples = 20000;
+constexpr std::size_t k_max_fit_samples = 5000;
 // The shape exponents tried (the fit picks the one of least pinball loss).
 constexpr int k_n_exponents = 16;
 constexpr double k_exponent_step = 0.1;

@@ -102,7 +102,7 @@ CrossCheck cross_check(const WingContext& c, std::size_t first, std::size_t last
                        bool keep_hidden) {
   std::vector<std::pair<HiddenSample, std::array<Eigen::Vector3d, k_n_predictors>>> kept;
   Sums sums;
-  if (keep_hidden) sums.kept = &kept;
+  if (keep_hidden) sums.kept = &kept, kept.reserve(std::min(spec.n_windows, k_n_windows) * (last - first + 1));
   const std::array<long, k_n_windows> shifts = window_shifts(first, last);
   for (std::size_t w = 0; w < std::min(spec.n_windows, k_n_windows); ++w)
     score_window(c, spec, first, last, long(first) + shifts[w], long(last) + shifts[w], std::uint8_t(w), sums);

@@ -14,7 +14,7 @@ namespace papilio::pipeline {
 namespace {
 
 void record_parameters(Capture& capture, const ProcessOptions& options) {
-  capture.metadata["method"] = options.fill.method;
+  capture.metadata["method"] = options.fill_enabled ? options.fill.method : "none";
   capture.metadata["step_m"] = std::to_string(options.fill.step_m);
   capture.metadata["max_gap_frames"] = std::to_string(options.fill.max_gap_frames);
   capture.metadata["extrapolate"] = options.fill.extrapolate ? "true" : "false";
@@ -108,11 +108,13 @@ Expected<ProcessResult> process(Capture input, const ProcessOptions& options) {
     PAPILIO_TRY(input, fill::merge_dorsal_ventral(input, merge));
   }
   PAPILIO_CHECK(check_window_fits(input, options));
-  PAPILIO_CHECK(check_fill_roles(input, options));
+  if (options.fill_enabled) PAPILIO_CHECK(check_fill_roles(input, options));
   ProcessResult result{std::move(input), std::move(cleaned), {}, {}, {}};
   result.seconds.clean_s = clean_s;
-  PAPILIO_TRY(fill::FillReport report, fill::run_fill(result.capture, options.fill));
-  result.notes = std::move(report.notes);
+  if (options.fill_enabled) {
+    PAPILIO_TRY(fill::FillReport report, fill::run_fill(result.capture, options.fill));
+    result.notes = std::move(report.notes);
+  }
   result.seconds.fill_s = seconds_since(fill_start);
   const auto smooth_start = std::chrono::steady_clock::now();
   if (options.smooth_enabled) PAPILIO_CHECK(smooth::smooth_capture(result.capture, options.smooth, result.notes));

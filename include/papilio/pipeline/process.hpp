@@ -24,6 +24,7 @@ struct ProcessOptions {
   clean::CleanOptions clean;
   bool clean_enabled = true;   // CLI --no-clean clears it: the output is then the fill's alone
   fill::FillOptions fill;
+  bool fill_enabled = true;    // CLI --no-fill clears it: nothing is filled (bench/compare.sh's I/O floor)
   smooth::SavgolOptions smooth;
   bool smooth_enabled = true;  // CLI --no-smooth clears it
   // Fails (usage) naming the CLI option at fault; clean and smoothing options only when enabled.
