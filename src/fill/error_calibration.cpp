@@ -63,7 +63,7 @@ GapCalibration gap_calibration(const WingContext& c, std::size_t first, std::siz
   }
   if (keep_samples) out.samples.reserve(hidden.size());
   for (const HiddenSample& h : hidden) {
-    const double e = (h.prediction - c.capture.position(h.frame, c.wing)).norm();
+    const double e = (h.held_out_prediction - c.capture.position(h.frame, c.wing)).norm();
     if (!std::isfinite(e)) continue;
     out.squared_mm2[h.window] += e * e, ++out.count[h.window];
     if (!keep_samples) continue;

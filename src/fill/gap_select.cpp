@@ -28,6 +28,19 @@ struct Sums {
   std::size_t scored = 0;
   // Every scored frame's predictions, when the caller wants the weighted ones (CrossCheck::hidden).
   std::vector<std::pair<HiddenSample, std::array<Eigen::Vector3d, k_n_predictors>>>* kept = nullptr;
+
+  Sums& operator+=(const Sums& o) {
+    for (std::size_t k = 0; k < k_n_predictors; ++k) squared_mm2[k] += o.squared_mm2[k];
+    scored += o.scored;
+    return *this;
+  }
+  Sums without(const Sums& o) const {
+    Sums out = *this;
+    for (std::size_t k = 0; k < k_n_predictors; ++k) out.squared_mm2[k] -= o.squared_mm2[k];
+    out.scored -= o.scored;
+    out.kept = nullptr;
+    return out;
+  }
 };
 
 // Hides [w_first, w_last] (clipped to the capture) and scores every predictor on its measured frames.
@@ -101,15 +114,26 @@ std::array<long, k_n_windows> window_shifts(std::size_t first, std::size_t last)
 CrossCheck cross_check(const WingContext& c, std::size_t first, std::size_t last, const CrossCheckSpec& spec,
                        bool keep_hidden) {
   std::vector<std::pair<HiddenSample, std::array<Eigen::Vector3d, k_n_predictors>>> kept;
-  Sums sums;
-  if (keep_hidden) sums.kept = &kept, kept.reserve(std::min(spec.n_windows, k_n_windows) * (last - first + 1));
+  const std::size_t n_windows = std::min(spec.n_windows, k_n_windows);
+  std::array<Sums, k_n_windows> per_window;
+  if (keep_hidden) kept.reserve(n_windows * (last - first + 1));
   const std::array<long, k_n_windows> shifts = window_shifts(first, last);
-  for (std::size_t w = 0; w < std::min(spec.n_windows, k_n_windows); ++w)
-    score_window(c, spec, first, last, long(first) + shifts[w], long(last) + shifts[w], std::uint8_t(w), sums);
+  Sums sums;
+  for (std::size_t w = 0; w < n_windows; ++w) {
+    per_window[w].kept = keep_hidden ? &kept : nullptr;
+    score_window(c, spec, first, last, long(first) + shifts[w], long(last) + shifts[w], std::uint8_t(w), per_window[w]);
+    sums += per_window[w];
+  }
   CrossCheck out{weights_from(sums, spec), {}};
+  if (kept.empty()) return out;
+  // Each window's samples weighted also as the other windows alone would weigh the predictors:
+  // what the error estimate learns from, free of the weights' fit to the window itself.
+  std::array<GapWeights, k_n_windows> held_out;
+  for (std::size_t w = 0; w < n_windows; ++w) held_out[w] = weights_from(sums.without(per_window[w]), spec);
   out.hidden.reserve(kept.size());
   for (auto& [sample, values] : kept) {
     sample.prediction = weighted_prediction(out.weights, values);
+    sample.held_out_prediction = weighted_prediction(held_out[sample.window], values);
     out.hidden.push_back(sample);
   }
   return out;

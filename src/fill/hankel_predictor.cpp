@@ -242,7 +242,9 @@ HankelReport apply_hankel_predictor(Capture& capture, const BodyPlanes& planes, 
       const RoundSample& r = rounds[w][i];
       HiddenSample& h = gaps[r.gap].hidden[r.index];
       const Eigen::Vector3d hankel = capture.position(h.frame, ws.thorax) + series.heading[h.frame] * best->predicted[w][i];
-      if (weight[r.gap] > 0.0 && hankel.allFinite()) h.prediction = (1.0 - weight[r.gap]) * h.prediction + weight[r.gap] * hankel;
+      if (!(weight[r.gap] > 0.0) || !hankel.allFinite()) continue;
+      h.prediction = (1.0 - weight[r.gap]) * h.prediction + weight[r.gap] * hankel;
+      h.held_out_prediction = (1.0 - weight[r.gap]) * h.held_out_prediction + weight[r.gap] * hankel;
     }
   for (std::size_t g = 0; g < gaps.size(); ++g) {
     const double w = weight[g];

@@ -50,6 +50,40 @@ TEST(CliBenchFill, XgboostRunsAsAFillMethod) {
   EXPECT_LT(gap, 30.0);
 }
 
+// The field's figures: distribution, gap-length bins in frames and wingbeats, edge jumps, the
+// estimate's calibration and per flight, in the table and the JSON.
+TEST(CliBenchFill, ReportsTheFieldsFigures) {
+  const CliResult r = run_papilio({"bench-fill", flight("flight08.txt"), flight("flight09.txt"), "--seeds", "2",
+                                   "--methods", "papilio,spline", "--json", "-"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (const char* section : {"median", "p95", "by gap length in frames", "by gap length in wingbeats", "edge jumps",
+                              "estimated error", "per flight, left wing"})
+    EXPECT_NE(r.err.find(section), std::string::npos) << section;
+  const auto j = nlohmann::json::parse(r.out);
+  const auto& figures = j["methods"]["papilio"]["figures"];
+  const auto& all = figures["distribution"]["all"];
+  EXPECT_LE(all["median_mm"].get<double>(), all["p95_mm"].get<double>());
+  EXPECT_LE(all["p95_mm"].get<double>(), all["max_mm"].get<double>());
+  ASSERT_EQ(figures["by_gap_frames"].size(), 5u);
+  EXPECT_EQ(figures["by_gap_frames"][0]["bin"], "<=10");
+  std::size_t binned = 0;
+  for (const auto& bin : figures["by_gap_frames"]) binned += bin["n"].get<std::size_t>();
+  EXPECT_EQ(binned, all["n"].get<std::size_t>());
+  EXPECT_EQ(figures["by_gap_wingbeats"][4]["bin"], ">2");
+  EXPECT_GT(figures["edges"]["n"].get<int>(), 0);
+  EXPECT_GT(figures["calibration"]["all"]["coverage"].get<double>(), 0.3);  // papilio estimates its error
+  EXPECT_TRUE(j["methods"]["spline"]["figures"]["calibration"]["all"]["coverage"].is_null());  // the spline does not
+  EXPECT_TRUE(figures["flights"]["flight09.txt"]["distribution"]["max_mm"].is_number());
+  EXPECT_TRUE(j["flights"][0]["period_frames"].is_number());
+}
+
+TEST(CliBenchFill, BothWingsLongIsAProtocol) {
+  const CliResult r = run_papilio({"bench-fill", flight("flight11.txt"), "--protocol", "both-wings-long", "--seeds",
+                                   "1", "--methods", "spline", "--json", "-"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(nlohmann::json::parse(r.out)["protocol"], "both-wings-long");
+}
+
 TEST(CliBenchFill, UnknownProtocolAndMethodAreUsageErrors) {
   EXPECT_EQ(run_papilio({"bench-fill", flight("flight01.txt"), "--protocol", "random45"}).exit_code, 2);
   const CliResult r = run_papilio({"bench-fill", flight("flight01.txt"), "--methods", "magic"});

@@ -37,12 +37,14 @@ struct CrossCheckSpec {
 inline constexpr std::size_t k_n_windows = 4;
 std::array<long, k_n_windows> window_shifts(std::size_t first, std::size_t last);
 
-// One hidden, scored frame of a gap's cross-check: its window (index into window_shifts) and the
-// predictors weighted as the gap's fill is (the gap's final weights).
+// One hidden, scored frame of a gap's cross-check: its window (index into window_shifts), the
+// predictors weighted as the gap's fill is (the gap's final weights) and as the gap's other windows
+// alone weigh them (its out-of-sample prediction, for the error estimate).
 struct HiddenSample {
   std::size_t frame = 0;
   std::uint8_t window = 0;
   Eigen::Vector3d prediction = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
+  Eigen::Vector3d held_out_prediction = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
 };
 struct CrossCheck {
   GapWeights weights;

@@ -93,9 +93,10 @@ TEST(ModelFill, ExactOnAMirroredFlightWithAOneWingGap) {
   EXPECT_LT(test::mean_error_mm(c, truth, 2, [&] { Capture m = truth; test::cut(m, 2, 100, 40); return m; }()), 0.05);
 }
 
-// Pinned margins: papilio's error is at most this fraction of the better of paper and spline
-// (measured 0.21 / 0.38 on random30 and 0.26 / 0.44 on random60, mild / strong). Not on `phase`
-// gaps, where the spline is better on these flights (docs/algorithms.md).
+// Pinned margins: papilio's error is at most this fraction of the better of paper and spline, on
+// every protocol (measured, mild / strong: random30 0.19 / 0.32, random60 0.22 / 0.40, phase
+// 1.04 / 1.20 -- the spline is better there, docs/algorithms.md --, both-wings 0.44 / 0.68,
+// both-wings-long 0.33 / 0.65).
 struct MarginCase {
   const char* asymmetry;
   GapKind kind;
@@ -115,14 +116,21 @@ TEST_P(ModelFillMargin, BeatsPaperAndSplineOnAsymmetricSyntheticFlights) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Protocols, ModelFillMargin,
-                         ::testing::Values(MarginCase{"mild", GapKind::random30, 0.3},
-                                           MarginCase{"strong", GapKind::random30, 0.45},
-                                           MarginCase{"mild", GapKind::random60, 0.35},
-                                           MarginCase{"strong", GapKind::random60, 0.52}));
+                         ::testing::Values(MarginCase{"mild", GapKind::random30, 0.23},
+                                           MarginCase{"strong", GapKind::random30, 0.37},
+                                           MarginCase{"mild", GapKind::random60, 0.26},
+                                           MarginCase{"strong", GapKind::random60, 0.45},
+                                           MarginCase{"mild", GapKind::phase, 1.12},
+                                           MarginCase{"strong", GapKind::phase, 1.30},
+                                           MarginCase{"mild", GapKind::both_wings, 0.50},
+                                           MarginCase{"strong", GapKind::both_wings, 0.76},
+                                           MarginCase{"mild", GapKind::both_wings_long, 0.38},
+                                           MarginCase{"strong", GapKind::both_wings_long, 0.73}));
 
 // Each predictor alone, on random30 gaps: at most max_ratio x the better of paper and spline
-// (measured: mirror residual 0.30 / 0.54, mirror periodic 0.30 / 0.45, template 0.20 / 0.40 for
-// mild / strong).
+// (measured: mirror residual 0.30 / 0.54, mirror periodic 0.30 / 0.45, template 0.20 / 0.40,
+// two-line mirror 0.25 / 0.50 for mild / strong; the flap spline, alone about the spline on these
+// flights, is tested on the shared flights: shared_fill_test.cpp).
 struct PredictorCase {
   const char* asymmetry;
   WingPredictor predictor;
@@ -148,7 +156,9 @@ INSTANTIATE_TEST_SUITE_P(Predictors, PredictorMargin,
                                            PredictorCase{"mild", mirror_periodic, 0.35},
                                            PredictorCase{"strong", mirror_periodic, 0.52},
                                            PredictorCase{"mild", template_beat, 0.25},
-                                           PredictorCase{"strong", template_beat, 0.46}));
+                                           PredictorCase{"strong", template_beat, 0.46},
+                                           PredictorCase{"mild", mirror_two_line, 0.29},
+                                           PredictorCase{"strong", mirror_two_line, 0.56}));
 
 // The cross-check's weighting against the previous default, the mirror residual alone.
 TEST(ModelFill, CrossCheckWeightingBeatsTheMirrorResidualAlone) {

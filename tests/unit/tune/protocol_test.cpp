@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <papilio/tune/protocol.hpp>
 
 #include <gtest/gtest.h>
@@ -71,6 +72,22 @@ TEST(TuneProtocol, NeverInFirstOrLastFiveFrames) {
 TEST(TuneProtocol, SameSeedReproducesDifferentSeedsDiffer) {
   EXPECT_EQ(gaps(Protocol::random30, 7).left, gaps(Protocol::random30, 7).left);
   EXPECT_NE(gaps(Protocol::random30, 7).left, gaps(Protocol::random30, 8).left);
+}
+
+TEST(TuneProtocol, BothWingsLongRemovesBothTogetherInStretchesUpToSixtyFrames) {
+  std::size_t longest = 0;
+  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+    const GapMask mask = gaps(Protocol::both_wings_long, seed);
+    EXPECT_EQ(mask.left, mask.right);
+    EXPECT_GE(mask.removed_left(), 72u) << "seed " << seed;
+    for (std::size_t len : gap_lengths(mask.left)) {
+      EXPECT_GE(len, 10u) << "seed " << seed;
+      EXPECT_LE(len, 60u) << "seed " << seed;
+      longest = std::max(longest, len);
+    }
+  }
+  EXPECT_GT(longest, 30u);  // longer than both-wings' stretches
+  EXPECT_EQ(protocol_from_string("both-wings-long"), Protocol::both_wings_long);
 }
 
 TEST(TuneProtocol, BothWingsRemovesBothTogether) {

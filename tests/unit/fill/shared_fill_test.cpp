@@ -1,0 +1,75 @@
+// papilio's fill on the shared (real) flights: the flap spline on both-wing gaps, and the estimated
+// error calibrated on each capture's own cross-check. The flights come from ../shared.
+#include <algorithm>
+#include <string>
+
+#include <fmt/core.h>
+#include <gtest/gtest.h>
+
+#include <papilio/fill/model_fill.hpp>
+#include <papilio/fill/registry.hpp>
+#include <papilio/io/capture_io.hpp>
+#include <papilio/tune/fill_errors.hpp>
+
+#include "support/fill_eval.hpp"
+#include "support/paths.hpp"
+
+namespace papilio::fill {
+namespace {
+
+using test::GapKind;
+
+// The twelve shared flights, flight 6 cut to its first 168 frames (its complete stretch).
+std::vector<Capture> shared_flights() {
+  std::vector<Capture> out;
+  for (int i = 1; i <= 12; ++i) {
+    auto c = io::read_capture(test::shared_path(fmt::format("data/butterfly-flights/flight{:02d}.txt", i)));
+    if (!c) throw std::runtime_error(c.error().message);
+    out.push_back(i == 6 ? c->slice(0, 168) : std::move(*c));
+  }
+  return out;
+}
+
+// Pooled over the flights and seeds 1-5: mean error (mm) and every filled sample.
+test::GapScore pooled(const std::vector<Capture>& flights, GapKind kind, const std::function<bool(Capture&)>& fill) {
+  test::GapScore all;
+  for (const Capture& truth : flights)
+    for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+      test::GapScore s = test::score_fill_with(truth, truth, kind, seed, fill);
+      all.error_sum_mm += s.error_sum_mm, all.removed += s.removed;
+      all.samples.insert(all.samples.end(), s.samples.begin(), s.samples.end());
+    }
+  return all;
+}
+
+TEST(SharedFlightFill, FlapSplineBeatsTheSplineWhereBothWingsAreMissing) {
+  const std::vector<Capture> flights = shared_flights();
+  const double spline = pooled(flights, GapKind::both_wings, [](Capture& c) {
+                          return run_fill(c, FillOptions{.method = "spline"}).has_value();
+                        }).mean_mm();
+  const double flap = pooled(flights, GapKind::both_wings, [](Capture& c) {
+                        return model_fill(c, FillOptions{}, ModelFillConfig{WingPredictor::flap_spline}).has_value();
+                      }).mean_mm();
+  EXPECT_LT(flap, 0.95 * spline) << "flap " << flap << " spline " << spline;  // measured 0.92x here, 0.84x over seeds 1-20
+}
+
+// About 68% of the true errors below the estimate, within each third of the estimates too, and the
+// estimate ranks the errors.
+TEST(SharedFlightFill, TheEstimatedErrorCoversAbout68PercentOfTrueErrors) {
+  const std::vector<Capture> flights = shared_flights();
+  const test::GapScore s = pooled(flights, GapKind::random30, [](Capture& c) { return model_fill(c, FillOptions{}).has_value(); });
+  tune::CaseErrors records;
+  for (const test::FilledSample& x : s.samples) records.samples.push_back({float(x.error_mm), float(x.estimate_mm), 0, 0, true});
+  const std::vector<const tune::CaseErrors*> cases{&records};
+  const tune::CalibrationStats c = tune::calibration_stats(cases, tune::WingFilter::left);
+  EXPECT_GT(c.coverage, 0.62);
+  EXPECT_LT(c.coverage, 0.80);
+  for (double third : c.coverage_by_third) {
+    EXPECT_GT(third, 0.55) << c.coverage;
+    EXPECT_LT(third, 0.88) << c.coverage;
+  }
+  EXPECT_GT(c.spearman, 0.45);
+}
+
+}  // namespace
+}  // namespace papilio::fill
