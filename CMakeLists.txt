@@ -11,6 +11,7 @@ endif()
 
 option(PAPILIO_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(PAPILIO_BUILD_BENCH "Build the Google Benchmark kernels" ON)
+option(PAPILIO_BUILD_PYTHON "Build the Python package (python/, pybind11) into build/python" ON)
 
 include(cmake/warnings.cmake)
 include(cmake/dependencies.cmake)
@@ -18,6 +19,9 @@ include(cmake/precompiled.cmake)
 
 add_subdirectory(src)
 add_subdirectory(app)
+if(PAPILIO_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
 
 if(PAPILIO_BUILD_TESTS)
   enable_testing()

@@ -43,8 +43,7 @@ Expected<io::ReadOptions> to_read_options(const InputOptions& options) {
   if (options.markers_map) {
     PAPILIO_TRY(read.roles, io::MarkerMap::from_json_file(*options.markers_map));
   }
-  for (const auto& [flag, role] : k_role_flags)
-    if (options.roles.get(role)) read.roles.get(role) = options.roles.get(role);
+  read.roles = read.roles.overridden_by(options.roles);
   PAPILIO_CHECK(read.validate());
   return read;
 }

@@ -1,8 +1,5 @@
 #include "report_input.hpp"
 
-#include <papilio/io/capture_io.hpp>
-#include <papilio/pipeline/process.hpp>
-
 namespace papilio::cli {
 
 void add_report_input(CLI::App* sub, ReportInput& options, bool with_raw) {
@@ -14,24 +11,14 @@ void add_report_input(CLI::App* sub, ReportInput& options, bool with_raw) {
   add_input_options(sub, options.input_options);
 }
 
-Expected<LoadedCaptures> load_report_input(const ReportInput& options) {
+Expected<pipeline::ReportCaptures> load_report_input(const ReportInput& options) {
   PAPILIO_TRY(const io::ReadOptions read, to_read_options(options.input_options));
-  PAPILIO_TRY(Capture input, io::read_capture(options.input, read));
-  print_warnings(input.warnings);
-  LoadedCaptures out;
-  if (options.raw_path) {
-    PAPILIO_TRY(Capture raw, io::read_capture(*options.raw_path, read));
-    out.raw = std::move(raw);
-  }
-  if (!options.process) {
-    out.processed = std::move(input);
-    return out;
-  }
-  if (!out.raw) out.raw = input;
-  PAPILIO_TRY(pipeline::ProcessResult result, pipeline::process(std::move(input), pipeline::ProcessOptions{}));
-  print_warnings(result.notes);
-  out.processed = std::move(result.capture);
-  return out;
+  std::optional<std::filesystem::path> raw;
+  if (options.raw_path) raw = *options.raw_path;
+  std::vector<std::string> warnings;
+  auto captures = pipeline::load_report_captures(options.input, raw, read, options.process, warnings);
+  print_warnings(warnings);
+  return captures;
 }
 
 }  // namespace papilio::cli

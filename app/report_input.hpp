@@ -1,13 +1,13 @@
 #pragma once
 // The capture the report, export and plot commands draw: IN as read, or (with --process) IN
 // filled and smoothed with the paper's defaults, IN then being the raw capture; --raw RAW names
-// the capture before the fill explicitly.
+// the capture before the fill explicitly (pipeline/report_input.hpp does the work).
 #include <optional>
 #include <string>
 
 #include <CLI/CLI.hpp>
 
-#include <papilio/core/capture.hpp>
+#include <papilio/pipeline/report_input.hpp>
 
 #include "input_options.hpp"
 
@@ -23,12 +23,7 @@ struct ReportInput {
 // Adds IN (positional), --process, and the input options; with_raw adds --raw RAW too.
 void add_report_input(CLI::App* sub, ReportInput& options, bool with_raw);
 
-struct LoadedCaptures {
-  Capture processed;
-  std::optional<Capture> raw;  // the capture before the fill, when known
-};
-
-// Reads IN (and RAW), runs the fill + smoothing when --process. Prints the captures' warnings.
-Expected<LoadedCaptures> load_report_input(const ReportInput& options);
+// pipeline::load_report_captures with the parsed options; prints the warnings.
+Expected<pipeline::ReportCaptures> load_report_input(const ReportInput& options);
 
 }  // namespace papilio::cli

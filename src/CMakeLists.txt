@@ -17,3 +17,13 @@ target_link_libraries(papilio_lib
   PRIVATE papilio_warnings papilio_sanitizers papilio_fuzz_coverage papilio_xgboost)
 papilio_precompile(papilio_lib)
 target_compile_definitions(papilio_lib PUBLIC PAPILIO_VERSION="${PROJECT_VERSION}")
+
+# The Python extension module links this static library into a shared object: position-independent
+# code. -fno-semantic-interposition keeps GCC inlining and binding the library's own functions
+# locally as without -fPIC (measured in docs/performance.md: no loss).
+if(PAPILIO_BUILD_PYTHON)
+  set_target_properties(papilio_lib PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    target_compile_options(papilio_lib PRIVATE -fno-semantic-interposition)
+  endif()
+endif()

@@ -27,3 +27,8 @@ add_subdirectory(browser)
 if(PAPILIO_FUZZ)
   add_subdirectory(fuzz)
 endif()
+
+# pytest and the notebook (the Python package, python/).
+if(PAPILIO_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()

@@ -1,7 +1,6 @@
 // papilio bench-fill DATA... : the gap-fill benchmark of the paper's Section 5.1 (docs/benchmark.md).
 #include <iostream>
 #include <memory>
-#include <numeric>
 
 #include <papilio/core/atomic_file.hpp>
 #include <papilio/core/json_text.hpp>
@@ -16,41 +15,16 @@ namespace {
 
 struct BenchArgs {
   std::vector<std::string> inputs;
-  std::string protocol = "random30";
-  std::size_t n_seeds = 5;
-  std::uint64_t first_seed = 1;
-  std::vector<std::string> methods;
+  pipeline::BenchSettings settings;
   std::optional<std::string> json_out, csv_out;
-  std::size_t step_m = 8, sg_window = 19, sg_order = 13, threads = 0;
   bool no_smooth = false;
   InputOptions input_options;
 };
 
-// Seeds first_seed, first_seed + 1, ... (n of them).
-std::vector<std::uint64_t> seed_list(std::uint64_t first, std::size_t n) {
-  std::vector<std::uint64_t> seeds(n);
-  std::iota(seeds.begin(), seeds.end(), first);
-  return seeds;
-}
-
-Expected<tune::BenchOptions> bench_options(const BenchArgs& a) {
-  const auto protocol = tune::protocol_from_string(a.protocol);
-  if (!protocol)
-    return usage_error("--protocol '" + a.protocol + "' is not a protocol (known: " + std::string(tune::protocol_names()) + ")");
-  tune::BenchOptions o;
-  o.protocol = *protocol;
-  o.seeds = seed_list(a.first_seed, a.n_seeds);
-  o.methods = a.methods;
-  o.fill.step_m = a.step_m;
-  o.paper_smoothing = {a.sg_window, a.sg_order};
-  o.smooth_paper = !a.no_smooth;
-  o.n_threads = a.threads;
-  PAPILIO_CHECK(o.validate());
-  return o;
-}
-
 Status run_bench_fill(const BenchArgs& args) {
-  PAPILIO_TRY(const tune::BenchOptions options, bench_options(args));
+  pipeline::BenchSettings settings = args.settings;
+  settings.smooth_paper = !args.no_smooth;
+  PAPILIO_TRY(const tune::BenchOptions options, pipeline::make_bench_options(settings));
   PAPILIO_TRY(const io::ReadOptions read, to_read_options(args.input_options));
   for (const auto* out : {&args.json_out, &args.csv_out})
     if (*out)
@@ -75,16 +49,16 @@ void add_bench_fill(CLI::App& app, Action& action) {
   auto args = std::make_shared<BenchArgs>();
   sub->add_option("data", args->inputs, "complete flights (a flight with gaps is cut to its longest complete stretch)")
       ->required();
-  sub->add_option("--protocol", args->protocol, "random30, random60, phase, both-wings")->capture_default_str();
-  sub->add_option("--seeds", args->n_seeds, "number of seeds (gap layouts) per flight")->capture_default_str()->check(CLI::Range(1, 1000));
-  sub->add_option("--first-seed", args->first_seed, "first seed; the others follow")->capture_default_str();
-  sub->add_option("--methods", args->methods, "comma-separated fill methods (default: all: " + fill::fill_method_names() + ")")
+  sub->add_option("--protocol", args->settings.protocol, "random30, random60, phase, both-wings")->capture_default_str();
+  sub->add_option("--seeds", args->settings.n_seeds, "number of seeds (gap layouts) per flight")->capture_default_str()->check(CLI::Range(1, 1000));
+  sub->add_option("--first-seed", args->settings.first_seed, "first seed; the others follow")->capture_default_str();
+  sub->add_option("--methods", args->settings.methods, "comma-separated fill methods (default: all: " + fill::fill_method_names() + ")")
       ->delimiter(',');
-  sub->add_option("--step-m", args->step_m, "fill step m (paper's method)")->capture_default_str();
-  sub->add_option("--sg-window", args->sg_window, "smoothing window n after the paper's fill")->capture_default_str();
-  sub->add_option("--sg-order", args->sg_order, "smoothing order k after the paper's fill")->capture_default_str();
+  sub->add_option("--step-m", args->settings.step_m, "fill step m (paper's method)")->capture_default_str();
+  sub->add_option("--sg-window", args->settings.sg_window, "smoothing window n after the paper's fill")->capture_default_str();
+  sub->add_option("--sg-order", args->settings.sg_order, "smoothing order k after the paper's fill")->capture_default_str();
   sub->add_flag("--no-smooth", args->no_smooth, "score the paper's method as filled, without smoothing");
-  sub->add_option("--threads", args->threads, "worker threads (0 = all cores)")->capture_default_str();
+  sub->add_option("--threads", args->settings.n_threads, "worker threads (0 = all cores)")->capture_default_str();
   sub->add_option("--json", args->json_out, "write the results as JSON to OUT ('-' = stdout only)")->type_name("OUT");
   sub->add_option("--csv", args->csv_out, "write one row per method, flight and seed to OUT")->type_name("OUT");
   add_input_options(sub, args->input_options);

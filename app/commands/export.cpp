@@ -27,7 +27,7 @@ Status run_export(const ExportArgs& args) {
   options.fps = double(args.fps);
   options.rig.step_frames = args.step_frames;
   PAPILIO_CHECK(options.validate());
-  PAPILIO_TRY(const LoadedCaptures captures, load_report_input(args.input));
+  PAPILIO_TRY(const pipeline::ReportCaptures captures, load_report_input(args.input));
   PAPILIO_TRY(const report::AnimationSummary s, report::export_animation(captures.processed, args.output, options));
   if (s.bridged_samples > 0)
     print_warnings({fmt::format("{} missing samples were bridged linearly for the animation", s.bridged_samples)});

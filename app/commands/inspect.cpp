@@ -2,13 +2,10 @@
 #include <iostream>
 #include <memory>
 
-#include <fmt/core.h>
-
 #include <papilio/core/atomic_file.hpp>
 #include <papilio/core/json_text.hpp>
-#include <papilio/fill/mirror_check.hpp>
 #include <papilio/io/capture_io.hpp>
-#include <papilio/io/inspect.hpp>
+#include <papilio/pipeline/inspect.hpp>
 
 #include "command.hpp"
 #include "input_options.hpp"
@@ -22,42 +19,19 @@ struct InspectArgs {
   InputOptions input_options;
 };
 
-// The mirror section: whether the left wing is an exact mirror of the right (only when the capture
-// has thorax and both wings; see fill/mirror_check.hpp).
-std::optional<fill::MirrorReport> mirror_of(const Capture& capture) {
-  auto report = fill::check_mirror(capture);
-  if (!report) return std::nullopt;
-  return *report;
-}
-
-std::string mirror_text(const fill::MirrorReport& r) {
-  std::string text = "mirror (left wing = right wing reflected through the body plane, to 1e-6 mm):\n";
-  std::string lines = fill::describe(r);
-  for (std::size_t at = 0; at < lines.size();) {
-    const std::size_t end = lines.find('\n', at);
-    text += "  " + lines.substr(at, end - at + 1);
-    at = end + 1;
-  }
-  return text + (r.is_mirrored ? "  => mirrored flight" : "  => not a mirrored flight") +
-         fmt::format(" ({:.0f}% of frames)\n", 100.0 * r.mirrored_share());
-}
-
 Status run_inspect(const InspectArgs& args) {
   PAPILIO_TRY(const io::ReadOptions options, to_read_options(args.input_options));
   PAPILIO_TRY(const Capture capture, io::read_capture(args.input, options));
-  const io::CaptureSummary summary = io::summarize(capture);
-  const auto mirror = mirror_of(capture);
-  print_warnings(summary.warnings);
-  const std::string text = io::to_text(summary) + (mirror ? mirror_text(*mirror) : "");
+  const pipeline::InspectReport report = pipeline::inspect(capture);
+  print_warnings(report.summary.warnings);
+  const std::string text = pipeline::inspect_text(report);
   if (!args.json_out) {
     std::cout << text;
     return {};
   }
   (*args.json_out == "-" ? std::cerr : std::cout) << text;
-  nlohmann::json json = io::to_json(summary);
-  json["mirror"] = mirror ? fill::mirror_to_json(*mirror) : nlohmann::json(nullptr);
   // Marker names and metadata come from the file and need not be UTF-8: bad bytes become U+FFFD.
-  return write_file_atomic(*args.json_out, json_text(json, 2) + "\n");
+  return write_file_atomic(*args.json_out, json_text(pipeline::inspect_json(report), 2) + "\n");
 }
 
 }  // namespace

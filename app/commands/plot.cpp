@@ -21,7 +21,7 @@ struct PlotArgs {
 Status run_plot(const PlotArgs& args) {
   PAPILIO_CHECK(check_not_same_file(args.input.input, args.output));
   PAPILIO_CHECK(args.gnuplot.validate());
-  PAPILIO_TRY(const LoadedCaptures captures, load_report_input(args.input));
+  PAPILIO_TRY(const pipeline::ReportCaptures captures, load_report_input(args.input));
   PAPILIO_CHECK(report::plot_flight(captures.processed, args.input.input, args.figure, args.output, args.gnuplot));
   std::cout << "plot: wrote " << args.output << " (" << args.figure << ")\n";
   return {};

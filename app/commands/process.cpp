@@ -1,6 +1,7 @@
 // papilio process IN -o OUT: the paper's processing (Section 4.1-4.2): fill the gaps, smooth, write,
 // and print per marker what was missing, how it was filled and what is still missing.
 #include <chrono>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -33,19 +34,11 @@ struct ProcessArgs {
 
 // Defaults, then --params FILE, then the explicit flags.
 Expected<pipeline::ProcessOptions> process_options(const ProcessArgs& args) {
-  pipeline::ProcessOptions options;
-  if (args.params) {
-    PAPILIO_TRY(options, pipeline::load_params(*args.params));
-  }
-  if (args.method) options.fill.method = *args.method;
-  if (args.step_m) options.fill.step_m = *args.step_m;
-  if (args.max_gap_frames) options.fill.max_gap_frames = *args.max_gap_frames;
-  if (args.sg_window) options.smooth.window_frames = *args.sg_window;
-  if (args.sg_order) options.smooth.order = *args.sg_order;
-  options.smooth_enabled = !args.no_smooth;
-  options.fill.extrapolate = args.extrapolate;
-  PAPILIO_CHECK(options.validate());
-  return options;
+  pipeline::ProcessOverrides o{args.method, args.step_m, args.max_gap_frames, args.sg_window, args.sg_order,
+                               std::nullopt, !args.no_smooth, args.extrapolate};
+  std::optional<std::filesystem::path> params;
+  if (args.params) params = *args.params;
+  return pipeline::resolve_process_options(params, o);
 }
 
 Status run_process(const ProcessArgs& args) {

@@ -20,7 +20,7 @@ struct ReportArgs {
 
 Status run_report(const ReportArgs& args) {
   PAPILIO_CHECK(check_not_same_file(args.input.input, args.output));
-  PAPILIO_TRY(const LoadedCaptures captures, load_report_input(args.input));
+  PAPILIO_TRY(const pipeline::ReportCaptures captures, load_report_input(args.input));
   const Capture* raw = captures.raw ? &*captures.raw : nullptr;
   PAPILIO_TRY(const report::ReportSummary summary,
               report::write_flight_report(args.output, captures.processed, raw, args.input.input));

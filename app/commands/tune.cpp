@@ -2,7 +2,6 @@
 // (paper Section 4.3; docs/benchmark.md).
 #include <iostream>
 #include <memory>
-#include <numeric>
 
 #include <papilio/core/atomic_file.hpp>
 #include <papilio/core/json_text.hpp>
@@ -17,31 +16,13 @@ namespace {
 
 struct TuneArgs {
   std::vector<std::string> inputs;
-  std::string search = "grid", protocol = "random30", method = "paper";
-  std::size_t n_seeds = 5, threads = 0;
-  std::uint64_t first_seed = 1;
+  pipeline::TuneSettings settings;
   std::optional<std::string> groups, json_out, params_out;
   InputOptions input_options;
 };
 
-Expected<tune::TuneOptions> tune_options(const TuneArgs& a) {
-  tune::TuneOptions o;
-  const auto protocol = tune::protocol_from_string(a.protocol);
-  if (!protocol)
-    return usage_error("--protocol '" + a.protocol + "' is not a protocol (known: " + std::string(tune::protocol_names()) + ")");
-  if (a.search != "grid" && a.search != "ga") return usage_error("--search must be grid or ga (got '" + a.search + "')");
-  o.grid.protocol = *protocol;
-  o.grid.method = a.method;
-  o.grid.seeds.resize(a.n_seeds);
-  std::iota(o.grid.seeds.begin(), o.grid.seeds.end(), a.first_seed);
-  o.grid.n_threads = a.threads;
-  o.search = a.search == "ga" ? tune::SearchMethod::ga : tune::SearchMethod::grid;
-  PAPILIO_CHECK(o.validate());
-  return o;
-}
-
 Status run_tune(const TuneArgs& args) {
-  PAPILIO_TRY(const tune::TuneOptions options, tune_options(args));
+  PAPILIO_TRY(const tune::TuneOptions options, pipeline::make_tune_options(args.settings));
   PAPILIO_TRY(const io::ReadOptions read, to_read_options(args.input_options));
   for (const auto* out : {&args.json_out, &args.params_out})
     if (*out)
@@ -70,16 +51,16 @@ void add_tune(CLI::App& app, Action& action) {
   auto args = std::make_shared<TuneArgs>();
   sub->add_option("data", args->inputs, "complete flights (a flight with gaps is cut to its longest complete stretch)")
       ->required();
-  sub->add_option("--search", args->search, "grid (exhaustive optimum) or ga (the paper's genetic algorithm)")
+  sub->add_option("--search", args->settings.search, "grid (exhaustive optimum) or ga (the paper's genetic algorithm)")
       ->capture_default_str();
-  sub->add_option("--method", args->method, "fill method whose step m is tuned with n, k: " + fill::fill_method_names())
+  sub->add_option("--method", args->settings.method, "fill method whose step m is tuned with n, k: " + fill::fill_method_names())
       ->capture_default_str();
-  sub->add_option("--protocol", args->protocol, "gap protocol: random30, random60, phase, both-wings")->capture_default_str();
-  sub->add_option("--seeds", args->n_seeds, "gap layouts per flight (also the GA runs)")->capture_default_str()->check(CLI::Range(1, 1000));
-  sub->add_option("--first-seed", args->first_seed, "first seed; the others follow")->capture_default_str();
+  sub->add_option("--protocol", args->settings.protocol, "gap protocol: random30, random60, phase, both-wings")->capture_default_str();
+  sub->add_option("--seeds", args->settings.n_seeds, "gap layouts per flight (also the GA runs)")->capture_default_str()->check(CLI::Range(1, 1000));
+  sub->add_option("--first-seed", args->settings.first_seed, "first seed; the others follow")->capture_default_str();
   sub->add_option("--groups", args->groups, "cross-validation groups: lines 'FLIGHT GROUP' (default: leave one flight out)")
       ->type_name("FILE");
-  sub->add_option("--threads", args->threads, "worker threads (0 = all cores)")->capture_default_str();
+  sub->add_option("--threads", args->settings.n_threads, "worker threads (0 = all cores)")->capture_default_str();
   sub->add_option("--json", args->json_out, "write the full result as JSON to OUT ('-' = stdout only)")->type_name("OUT");
   sub->add_option("--params-out", args->params_out, "write the chosen parameters for `papilio process --params`")
       ->type_name("FILE");

@@ -7,16 +7,20 @@
 
 namespace papilio {
 
-std::size_t thread_count(std::size_t requested) {
-  if (requested > 0) return requested;
-  return std::max<std::size_t>(1, std::thread::hardware_concurrency());
-}
-
 namespace {
 // Set on the workers of a parallel_for: a nested one runs its jobs on the calling worker instead
 // of multiplying threads (the benchmark runs fills in parallel, each fill would start its own).
 thread_local bool t_in_worker = false;
+thread_local std::size_t t_thread_limit = 0;  // ThreadLimit in force on this thread, 0 = none
 }  // namespace
+
+std::size_t thread_count(std::size_t requested) {
+  const std::size_t n = requested > 0 ? requested : std::max<std::size_t>(1, std::thread::hardware_concurrency());
+  return t_thread_limit > 0 ? std::min(n, t_thread_limit) : n;
+}
+
+ThreadLimit::ThreadLimit(std::size_t max_threads) : m_outer(t_thread_limit) { t_thread_limit = max_threads; }
+ThreadLimit::~ThreadLimit() { t_thread_limit = m_outer; }
 
 void parallel_for(std::size_t n_jobs, std::size_t n_threads, const std::function<void(std::size_t)>& job) {
   n_threads = t_in_worker ? 1 : std::min(thread_count(n_threads), n_jobs);

@@ -128,22 +128,32 @@ std::optional<std::string>& MarkerMap::get(Role role) {
 
 Expected<MarkerMap> MarkerMap::from_json_file(const fs::path& path) {
   PAPILIO_TRY(const std::string text, read_file(path));
-  nlohmann::json json = nlohmann::json::parse(text, nullptr, false);
+  return from_json(nlohmann::json::parse(text, nullptr, false), path.string());
+}
+
+Expected<MarkerMap> MarkerMap::from_json(const nlohmann::json& json, const std::string& source) {
   if (json.is_discarded() || !json.is_object())
-    return bad_data(path.string() + ": not a JSON object like {\"thorax\": \"T\", \"right_wing\": \"RW\", ...}");
+    return bad_data(source + ": not a JSON object like {\"thorax\": \"T\", \"right_wing\": \"RW\", ...}");
   MarkerMap map;
   for (const auto& [key, value] : json.items()) {
     std::string role_name = detail::lower(key);
     for (char& c : role_name) c = c == '-' ? '_' : c;
     const auto role = role_from_string(role_name);
     if (!role || *role == Role::other)
-      return bad_data(path.string() + ": unknown role key '" + key +
+      return bad_data(source + ": unknown role key '" + key +
                       "' (expected thorax, right_wing, left_wing, right_wing_dorsal, right_wing_ventral, "
                       "left_wing_dorsal, left_wing_ventral)");
-    if (!value.is_string()) return bad_data(path.string() + ": role '" + key + "' must name a marker (a string)");
+    if (!value.is_string()) return bad_data(source + ": role '" + key + "' must name a marker (a string)");
     map.get(*role) = value.get<std::string>();
   }
   return map;
+}
+
+MarkerMap MarkerMap::overridden_by(const MarkerMap& top) const {
+  MarkerMap out = *this;
+  for (Role role : k_map_roles)
+    if (top.get(role)) out.get(role) = top.get(role);
+  return out;
 }
 
 Status ReadOptions::validate() const {
@@ -222,6 +232,56 @@ Status write_capture(const fs::path& path, const Capture& capture, const WriteOp
   std::error_code ec;
   fs::remove(sidecar, ec);  // a stale record of an earlier write would be read back wrongly
   return {};
+}
+
+}  // namespace papilio::io
+
+namespace papilio::io {
+namespace {
+
+Expected<std::vector<Marker>> array_markers(std::vector<std::string> names, std::size_t n_markers,
+                                            const std::vector<std::string>& roles, const std::string& source) {
+  if (names.empty())
+    for (std::size_t m = 0; m < n_markers; ++m) names.push_back("marker" + std::to_string(m + 1));
+  if (names.size() != n_markers)
+    return usage_error(fmt::format("{}: {} marker names for {} markers", source, names.size(), n_markers));
+  if (!roles.empty() && roles.size() != n_markers)
+    return usage_error(fmt::format("{}: {} roles for {} markers", source, roles.size(), n_markers));
+  std::vector<Marker> markers;
+  for (std::size_t m = 0; m < n_markers; ++m) {
+    markers.push_back({std::move(names[m]), Role::other});
+    if (roles.empty()) continue;
+    const auto role = role_from_string(roles[m]);
+    if (!role) return usage_error(fmt::format("{}: marker '{}': unknown role '{}'", source, markers[m].name, roles[m]));
+    markers[m].role = *role;
+  }
+  return markers;
+}
+
+}  // namespace
+
+Expected<Capture> capture_from_array(std::span<const double> frame_major_mm, std::size_t n_frames,
+                                     std::vector<std::string> names, const std::vector<std::string>& roles,
+                                     double rate_hz, const std::string& source) {
+  PAPILIO_CHECK(validate_rate(rate_hz, source));
+  const std::size_t n_markers = n_frames ? frame_major_mm.size() / (3 * n_frames) : names.size();
+  if (n_markers * 3 * n_frames != frame_major_mm.size())
+    return usage_error(fmt::format("{}: {} values are not {} frames x markers x 3", source, frame_major_mm.size(), n_frames));
+  PAPILIO_TRY(std::vector<Marker> markers, array_markers(std::move(names), n_markers, roles, source));
+  std::vector<double> xyz(frame_major_mm.size());
+  for (std::size_t f = 0; f < n_frames; ++f)
+    for (std::size_t s = 0; s < 3 * n_markers; ++s) xyz[s * n_frames + f] = frame_major_mm[f * 3 * n_markers + s];
+  std::size_t n_partial = 0;
+  Capture capture(n_frames, std::move(markers), rate_hz, std::move(xyz), &n_partial);
+  PAPILIO_CHECK(check_unique_names(capture, source));
+  PAPILIO_CHECK(check_plausible_positions(capture, source));
+  capture.metadata["format"] = "array";
+  capture.metadata["source"] = source;
+  if (n_partial > 0)
+    capture.warnings.push_back(fmt::format("{}: {} samples had only some of x, y, z; treated as missing", source, n_partial));
+  PAPILIO_CHECK(assign_roles(capture, MarkerMap{}, roles.empty()));
+  PAPILIO_CHECK(check_role_markers_seen(capture, source));
+  return capture;
 }
 
 }  // namespace papilio::io

@@ -4,6 +4,8 @@
 
 #include <fmt/format.h>
 
+#include <papilio/core/html_text.hpp>
+
 namespace papilio::io {
 
 MarkerSummary summarize_marker(const Capture& capture, std::size_t marker) {
@@ -67,6 +69,40 @@ std::string to_text(const CaptureSummary& s) {
   for (const MarkerSummary& m : s.markers)
     fmt::format_to(it, "  {:<{}}  {:<18}  {:>7}  {:>5}  {:>11}\n", m.name, width, to_string(m.role), m.missing_frames,
                    m.gaps, m.longest_gap_frames);
+  return std::string(out.data(), out.size());
+}
+
+}  // namespace papilio::io
+
+namespace papilio::io {
+namespace {
+
+std::size_t missing_samples(const CaptureSummary& s) {
+  std::size_t n = 0;
+  for (const MarkerSummary& m : s.markers) n += m.missing_frames;
+  return n;
+}
+
+}  // namespace
+
+std::string to_line(const CaptureSummary& s) {
+  return fmt::format("{}: {}, {} frames at {:g} Hz ({:.3f} s), {} markers, {} missing samples",
+                     s.source.empty() ? "(no source)" : s.source, s.format, s.frames, s.rate_hz, s.duration_s,
+                     s.markers.size(), missing_samples(s));
+}
+
+std::string to_html(const CaptureSummary& s) {
+  fmt::memory_buffer out;
+  auto it = std::back_inserter(out);
+  fmt::format_to(it, "<div class=\"papilio-capture\"><p><b>papilio.Capture</b> {}</p>\n", escape_html(to_line(s)));
+  fmt::format_to(it, "<table><tr><th>marker</th><th>role</th><th>missing frames</th><th>gaps</th>"
+                     "<th>longest gap</th></tr>\n");
+  for (const MarkerSummary& m : s.markers)
+    fmt::format_to(it, "<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n", escape_html(m.name),
+                   to_string(m.role), m.missing_frames, m.gaps, m.longest_gap_frames);
+  fmt::format_to(it, "</table>\n");
+  for (const std::string& w : s.warnings) fmt::format_to(it, "<p>warning: {}</p>\n", escape_html(w));
+  fmt::format_to(it, "</div>");
   return std::string(out.data(), out.size());
 }
 

@@ -9,24 +9,13 @@
 
 #include "io/detail/block_writer.hpp"
 #include "io/detail/capture_builder.hpp"
-#include "io/detail/file_lines.hpp"
 #include "io/detail/text_scan.hpp"
+#include "io/detail/txt_parallel.hpp"
+#include "io/detail/txt_rows.hpp"
 
-namespace papilio::io {
-namespace {
+namespace papilio::io::detail {
 
-using detail::trim;
-
-constexpr std::size_t k_txt_columns = 9;
-constexpr std::array<Role, 3> k_txt_roles{Role::thorax, Role::right_wing, Role::left_wing};
-
-struct TxtHeader {
-  std::optional<double> rate_hz;
-  std::array<std::string, 3> names{"thorax", "right_wing", "left_wing"};
-};
-
-// "# rate_hz: 250" or "# thorax: T"; other comments are ignored.
-void read_comment(std::string_view line, TxtHeader& header) {
+void read_txt_comment(std::string_view line, TxtHeader& header) {
   line = trim(line.substr(1));
   const std::size_t colon = line.find(':');
   if (colon == std::string_view::npos) return;
@@ -38,11 +27,13 @@ void read_comment(std::string_view line, TxtHeader& header) {
     if (key == to_string(k_txt_roles[i]) && !value.empty()) header.names[i] = std::string(value);
 }
 
+namespace {
+
 bool is_separator(char c) { return c == ' ' || c == '\t' || c == '\r'; }
 
-// Parses the numbers of one data line straight into `row` (9 values); the error names the line.
-// Each field is parsed in place (no split), as parse_double would: '+' allowed, inf refused.
-Status parse_row(std::string_view line, std::size_t line_number, const std::string& source, double* row) {
+}  // namespace
+
+Status parse_txt_row(std::string_view line, std::size_t line_number, const std::string& source, double* row) {
   const char* p = line.data();
   const char* const end = p + line.size();
   std::size_t column = 0;
@@ -74,12 +65,22 @@ Status parse_row(std::string_view line, std::size_t line_number, const std::stri
   return {};
 }
 
-// Parses the data lines of any line source (a buffer's LineCursor or a file's FileLines). After
+}  // namespace papilio::io::detail
+
+namespace papilio::io {
+namespace {
+
+using detail::k_txt_columns;
+using detail::k_txt_roles;
+using detail::trim;
+
+// Parses the data lines of a buffer (LineCursor) one by one: the reference the block-parallel
+// file reader (detail/txt_parallel.hpp) is tested against. After
 // the first rows, the frame count is estimated from the file size so storage is allocated once.
 template <class Lines>
 Expected<Capture> parse_txt_lines(Lines& lines, std::size_t total_bytes, const std::string& source,
                                   std::optional<double> rate_hz) {
-  TxtHeader header;
+  detail::TxtHeader header;
   std::vector<Marker> markers;
   for (std::size_t i = 0; i < 3; ++i) markers.push_back({"", k_txt_roles[i]});
   detail::CaptureBuilder builder(markers);
@@ -91,10 +92,10 @@ Expected<Capture> parse_txt_lines(Lines& lines, std::size_t total_bytes, const s
     const std::string_view content = trim(line);
     if (content.empty()) continue;
     if (content.front() == '#') {
-      if (builder.n_frames() == 0) read_comment(content, header);
+      if (builder.n_frames() == 0) detail::read_txt_comment(content, header);
       continue;
     }
-    PAPILIO_CHECK(parse_row(line, lines.line_number(), source, builder.add_frame()));
+    PAPILIO_CHECK(detail::parse_txt_row(line, lines.line_number(), source, builder.add_frame()));
     if (builder.n_frames() == k_sample_rows && total_bytes > bytes_seen) {
       const std::size_t rest = (total_bytes - bytes_seen) / (bytes_seen / k_sample_rows);
       builder.reserve_frames(k_sample_rows + rest * 23 / 20);  // +15%: rows vary in length (nan vs numbers)
@@ -152,10 +153,7 @@ Expected<Capture> parse_txt(std::string_view text, const std::string& source, st
 
 Expected<Capture> read_txt_file(const std::filesystem::path& path, const std::string& source,
                                 std::optional<double> rate_hz) {
-  PAPILIO_TRY(detail::FileLines lines, detail::FileLines::open(path));
-  auto capture = parse_txt_lines(lines, lines.file_bytes(), source, rate_hz);
-  PAPILIO_CHECK(lines.status());
-  return capture;
+  return detail::read_txt_parallel(path, source, rate_hz);
 }
 
 Status write_txt(const Capture& capture, const ChunkSink& sink) {

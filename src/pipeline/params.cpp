@@ -60,3 +60,26 @@ Expected<ProcessOptions> load_params(const std::filesystem::path& path, ProcessO
 }
 
 }  // namespace papilio::pipeline
+
+namespace papilio::pipeline {
+
+Expected<ProcessOptions> resolve_process_options(const std::optional<std::filesystem::path>& params,
+                                                 const ProcessOverrides& overrides) {
+  ProcessOptions options;
+  if (params) {
+    PAPILIO_TRY(options, load_params(*params));
+  }
+  const ProcessOverrides& o = overrides;
+  if (o.method) options.fill.method = *o.method;
+  if (o.step_m) options.fill.step_m = *o.step_m;
+  if (o.max_gap_frames) options.fill.max_gap_frames = *o.max_gap_frames;
+  if (o.sg_window) options.smooth.window_frames = *o.sg_window;
+  if (o.sg_order) options.smooth.order = *o.sg_order;
+  if (o.n_threads) options.n_threads = *o.n_threads;
+  if (o.smooth) options.smooth_enabled = *o.smooth;
+  if (o.extrapolate) options.fill.extrapolate = *o.extrapolate;
+  PAPILIO_CHECK(options.validate());
+  return options;
+}
+
+}  // namespace papilio::pipeline

@@ -6,6 +6,7 @@
 
 #include <fmt/core.h>
 
+#include <papilio/core/parallel.hpp>
 #include <papilio/fill/merge_wings.hpp>
 #include <papilio/fill/registry.hpp>
 
@@ -83,6 +84,7 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
 
 Expected<ProcessResult> process(Capture input, const ProcessOptions& options) {
   PAPILIO_CHECK(options.validate());
+  const ThreadLimit limit(options.n_threads);
   const auto fill_start = std::chrono::steady_clock::now();
   if (has_dorsal_ventral(input)) {
     fill::MergeOptions merge;

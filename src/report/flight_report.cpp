@@ -93,18 +93,23 @@ Expected<ReportData> make_report_data(const Capture& processed, const std::strin
   return d;
 }
 
-Expected<ReportSummary> write_flight_report(const std::filesystem::path& path, const Capture& processed,
-                                            const Capture* raw, const std::string& file) {
-  ReportSummary summary;
+FlightReportPage render_flight_report(const Capture& processed, const Capture* raw, const std::string& file) {
+  FlightReportPage page;
   ReportData data;
   if (auto made = make_report_data(processed, file)) data = std::move(*made);
   else data.warnings.push_back("no figures: " + made.error().message);
-  for (const Figure& f : data.figures) summary.n_panels += f.panels.size();
-  const std::string html = render_html(processed, raw, data);
-  PAPILIO_CHECK(write_file_atomic(path, html));
-  summary.bytes = html.size();
-  summary.warnings = data.warnings;
-  return summary;
+  for (const Figure& f : data.figures) page.summary.n_panels += f.panels.size();
+  page.html = render_html(processed, raw, data);
+  page.summary.bytes = page.html.size();
+  page.summary.warnings = data.warnings;
+  return page;
+}
+
+Expected<ReportSummary> write_flight_report(const std::filesystem::path& path, const Capture& processed,
+                                            const Capture* raw, const std::string& file) {
+  FlightReportPage page = render_flight_report(processed, raw, file);
+  PAPILIO_CHECK(write_file_atomic(path, page.html));
+  return std::move(page.summary);
 }
 
 }  // namespace papilio::report

@@ -1,6 +1,7 @@
 #include <papilio/report/html_report.hpp>
 
 #include <papilio/core/atomic_file.hpp>
+#include <papilio/core/html_text.hpp>
 
 #include "report/bundle.hpp"
 
@@ -11,17 +12,6 @@ namespace {
 std::string escape_for_script(std::string json) {
   for (std::size_t at = json.find("</"); at != std::string::npos; at = json.find("</", at + 3)) json.replace(at, 2, "<\\/");
   return json;
-}
-
-std::string escape_html(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    if (c == '<') out += "&lt;";
-    else if (c == '>') out += "&gt;";
-    else if (c == '&') out += "&amp;";
-    else out += c;
-  }
-  return out;
 }
 
 }  // namespace

@@ -58,6 +58,12 @@ class Capture {
   std::span<double> series(std::size_t marker, int axis);
   std::span<const double> series(std::size_t marker, int axis) const;
 
+  // Every position as stored, [(marker * 3 + axis) * n_frames + frame] (mm, NaN missing), and the
+  // fill record and error estimates, [marker * n_frames + frame]: for views without a copy.
+  std::span<const double> xyz_mm() const { return m_xyz; }
+  std::span<const FillMethod> fill_record() const { return m_fill; }
+  std::span<const float> error_record_mm() const { return m_error_mm; }
+
   Eigen::Vector3d position(std::size_t frame, std::size_t marker) const;
   // Sets a sample and its fill record; error_mm NaN = not estimated.
   void set_position(std::size_t frame, std::size_t marker, const Eigen::Vector3d& p_mm,

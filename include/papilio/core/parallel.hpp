@@ -6,8 +6,23 @@
 
 namespace papilio {
 
-// Worker threads to use: `requested`, or the hardware's count when 0 (at least 1).
+// Worker threads to use: `requested`, or the hardware's count when 0 (at least 1); never more
+// than the calling thread's ThreadLimit when one is in force.
 std::size_t thread_count(std::size_t requested);
+
+// Caps the threads every parallel loop started from this thread may use (0 = no cap), until
+// destroyed: a caller that runs several captures side by side (Python threads, a batch) keeps
+// each one's loops from multiplying threads. Nested limits restore the outer one.
+class ThreadLimit {
+ public:
+  explicit ThreadLimit(std::size_t max_threads);
+  ~ThreadLimit();
+  ThreadLimit(const ThreadLimit&) = delete;
+  ThreadLimit& operator=(const ThreadLimit&) = delete;
+
+ private:
+  std::size_t m_outer;
+};
 
 // Runs job(i) for every i in [0, n_jobs); returns when all are done. Exceptions in a job terminate.
 // Called from inside a job, it runs serially on that worker (no nested thread explosion).

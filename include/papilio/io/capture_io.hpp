@@ -4,7 +4,11 @@
 // file's first line; see docs/formats.md for each format and io/format_registry.hpp for the table.
 #include <filesystem>
 #include <optional>
+#include <span>
 #include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include <papilio/core/capture.hpp>
 #include <papilio/core/expected.hpp>
@@ -20,6 +24,11 @@ struct MarkerMap {
   // Reads {"thorax": "T", "right_wing": "RW", ...} (keys are role names, see core/marker.hpp;
   // "right-wing" spellings are accepted too). Fails (bad_data / io) naming the file and the key.
   static Expected<MarkerMap> from_json_file(const std::filesystem::path& path);
+  // The same from JSON already parsed (an object of role -> name); `source` prefixes the messages.
+  static Expected<MarkerMap> from_json(const nlohmann::json& json, const std::string& source);
+
+  // This map with every role that `top` names taken from `top` (explicit flags over a map file).
+  MarkerMap overridden_by(const MarkerMap& top) const;
 
   bool empty() const;
   // The name given for a role, if any (Role::other -> none).
@@ -55,6 +64,17 @@ struct WriteOptions {
 // exactly thorax/right_wing/left_wing), io.
 Status write_capture(const std::filesystem::path& path, const Capture& capture,
                      const WriteOptions& options = {});
+
+// A capture from positions in frame-major order, [(frame * names.size() + marker) * 3 + axis]
+// (mm, NaN missing; a C-ordered frames x markers x 3 array), checked as read_capture checks a
+// file: rate finite and > 0 (usage), names unique and coordinates finite and |x| <= 1e9 mm
+// (bad_data, naming frame and marker). `roles` holds one role name per marker ("other" allowed)
+// or is empty, and then roles are guessed from the names and geometry as read_capture does. A
+// sample with only some coordinates NaN becomes wholly missing, with a warning. Empty `names`
+// give "marker1", "marker2", ... metadata: source = `source`, format = "array".
+Expected<Capture> capture_from_array(std::span<const double> frame_major_mm, std::size_t n_frames,
+                                     std::vector<std::string> names, const std::vector<std::string>& roles,
+                                     double rate_hz, const std::string& source);
 
 // The sidecar path of a written capture: PATH + ".fill.tsv".
 std::filesystem::path fill_sidecar_path(const std::filesystem::path& path);

@@ -40,5 +40,10 @@ CaptureSummary summarize(const Capture& capture);
 nlohmann::json to_json(const CaptureSummary& summary);
 // Human-readable, several lines (no warnings: the CLI prints those on stderr).
 std::string to_text(const CaptureSummary& summary);
+// One line: "flight05.txt: txt, 233 frames at 500 Hz (0.466 s), 3 markers, 0 missing samples".
+std::string to_line(const CaptureSummary& summary);
+// An HTML fragment (a heading line, the marker table, the warnings), text escaped: what a
+// notebook shows for a capture.
+std::string to_html(const CaptureSummary& summary);
 
 }  // namespace papilio::io

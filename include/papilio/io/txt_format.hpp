@@ -22,7 +22,8 @@ inline constexpr double k_txt_default_rate_hz = 500.0;
 Expected<Capture> parse_txt(std::string_view text, const std::string& source,
                             std::optional<double> rate_hz = std::nullopt);
 
-// parse_txt on a file read through a fixed buffer: the file's bytes are never held whole.
+// parse_txt on a file, read in blocks of 16 MB each parsed on every core (the file's bytes are
+// never held whole); the same capture, warnings and errors as parse_txt on the file's text.
 // Fails as parse_txt, or (io) when the file cannot be read.
 Expected<Capture> read_txt_file(const std::filesystem::path& path, const std::string& source,
                                 std::optional<double> rate_hz = std::nullopt);

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cstddef>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -22,6 +23,9 @@ struct ProcessOptions {
   fill::FillOptions fill;
   smooth::SavgolOptions smooth;
   bool smooth_enabled = true;  // CLI --no-smooth clears it
+  // Worker threads of the fill and smoothing loops (0 = every core); 1 when the caller runs
+  // several captures side by side itself. Never changes the result.
+  std::size_t n_threads = 0;
   // Fails (usage) naming the CLI option at fault; smoothing options are checked only when enabled.
   Status validate() const;
 };
@@ -32,6 +36,19 @@ struct ProcessOptions {
 Expected<ProcessOptions> load_params(const std::filesystem::path& path, ProcessOptions base = {});
 // The same on text already read; `source` names it in messages.
 Expected<ProcessOptions> parse_params(std::string_view json_text, const std::string& source, ProcessOptions base = {});
+
+// What a caller sets over the defaults and a params file (CLI flags, Python keywords); unset
+// fields keep the value below them.
+struct ProcessOverrides {
+  std::optional<std::string> method;
+  std::optional<std::size_t> step_m, max_gap_frames, sg_window, sg_order, n_threads;
+  std::optional<bool> smooth, extrapolate;
+};
+
+// The defaults, then the params file (load_params) when given, then `overrides`; validated.
+// Fails as load_params and ProcessOptions::validate do.
+Expected<ProcessOptions> resolve_process_options(const std::optional<std::filesystem::path>& params,
+                                                 const ProcessOverrides& overrides);
 
 // Per marker: how many samples were missing, how each was filled, how many are still missing.
 struct MarkerSummary {

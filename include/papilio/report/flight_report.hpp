@@ -26,7 +26,16 @@ struct ReportSummary {
   std::vector<std::string> warnings;  // e.g. why there are no figures
 };
 
-// make_report_data + write_html. When the analysis fails the page is still written, with the
+struct FlightReportPage {
+  std::string html;       // the whole self-contained page
+  ReportSummary summary;  // bytes = html.size()
+};
+
+// make_report_data + render_html. When the analysis fails the page still has the trajectories and
+// fill summary, and the reason as a warning. `raw` (before the fill) may be null. Never fails.
+FlightReportPage render_flight_report(const Capture& processed, const Capture* raw, const std::string& file = "");
+
+// render_flight_report, written atomically. When the analysis fails the page is still written, with the
 // trajectories and fill summary and the reason as a warning. `raw` (before the fill) may be null.
 // Fails (io) only when the file cannot be written.
 Expected<ReportSummary> write_flight_report(const std::filesystem::path& path, const Capture& processed,

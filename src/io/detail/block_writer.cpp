@@ -13,6 +13,8 @@
 
 #include <fmt/format.h>
 
+#include <papilio/core/parallel.hpp>
+
 namespace papilio::io::detail {
 
 Status write_blocks(std::size_t n_frames, std::size_t frames_per_block, const FormatBlock& format,
@@ -20,7 +22,7 @@ Status write_blocks(std::size_t n_frames, std::size_t frames_per_block, const Fo
   frames_per_block = std::max<std::size_t>(frames_per_block, 1);
   const std::size_t n_blocks = (n_frames + frames_per_block - 1) / frames_per_block;
   const std::size_t n_threads =
-      std::clamp<std::size_t>(std::thread::hardware_concurrency(), 1, std::min<std::size_t>(8, std::max<std::size_t>(n_blocks, 1)));
+      std::clamp<std::size_t>(thread_count(0), 1, std::min<std::size_t>(8, std::max<std::size_t>(n_blocks, 1)));
   // Two sets of buffers: while one round's blocks go to the sink (on `writer`), the next round is
   // formatted into the other set. The sink is still called once at a time, in frame order.
   std::array<std::vector<std::string>, 2> sets{std::vector<std::string>(n_threads), std::vector<std::string>(n_threads)};

@@ -37,6 +37,14 @@ double* CaptureBuilder::add_frame() {
   return m_row.data();
 }
 
+std::size_t CaptureBuilder::append_frames(std::size_t count) {
+  flush_row();
+  const std::size_t first = m_n_frames;
+  if (first + count > m_stride) grow(std::max(first + count, m_stride + m_stride / 2));
+  m_n_frames += count;
+  return first;
+}
+
 void CaptureBuilder::scale(double factor) {
   flush_row();
   for (double& v : m_series) v *= factor;

@@ -19,6 +19,12 @@ class CaptureBuilder {
   // Appends a frame of 3 * n_markers values (x, y, z per marker, mm), all NaN; returns them for
   // the reader to fill. The pointer is valid until the next add_frame, scale or finish.
   double* add_frame();
+  // Appends `count` frames at once, all NaN, and returns the first one's index: writers then fill
+  // the frames through series() (several threads may write disjoint frames).
+  std::size_t append_frames(std::size_t count);
+  // Coordinate series s = marker * 3 + axis; valid until the next add_frame, append_frames, scale
+  // or finish.
+  double* series(std::size_t s) { return m_series.data() + s * m_stride; }
   // Scales every value (unit conversion to mm).
   void scale(double factor);
   // Builds the capture: NaN samples get fill `missing`, the rest `measured`. A sample with only

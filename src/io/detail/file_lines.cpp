@@ -9,7 +9,7 @@
 
 namespace papilio::io::detail {
 
-Expected<FileLines> FileLines::open(const std::filesystem::path& path, std::size_t buffer_bytes) {
+Expected<InputFile> InputFile::open(const std::filesystem::path& path) {
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec)) return io_error(path.string() + ": is a directory, expected a file");
   const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
@@ -20,27 +20,29 @@ Expected<FileLines> FileLines::open(const std::filesystem::path& path, std::size
 #ifdef POSIX_FADV_SEQUENTIAL
   ::posix_fadvise(fd, 0, 0, POSIX_FADV_SEQUENTIAL);
 #endif
-  return FileLines(path.string(), fd, size, buffer_bytes);
+  return InputFile(path.string(), fd, size);
 }
 
-FileLines::FileLines(std::string path, int fd, std::size_t file_bytes, std::size_t buffer_bytes)
-    : m_path(std::move(path)), m_fd(fd), m_file_bytes(file_bytes), m_buffer(buffer_bytes, '\0') {}
-
-FileLines::FileLines(FileLines&& other) noexcept
-    : m_path(std::move(other.m_path)),
-      m_fd(other.m_fd),
-      m_file_bytes(other.m_file_bytes),
-      m_buffer(std::move(other.m_buffer)),
-      m_begin(other.m_begin),
-      m_end(other.m_end),
-      m_eof(other.m_eof),
-      m_line_number(other.m_line_number),
-      m_status(std::move(other.m_status)) {
+InputFile::InputFile(InputFile&& other) noexcept
+    : m_path(std::move(other.m_path)), m_fd(other.m_fd), m_bytes(other.m_bytes) {
   other.m_fd = -1;
 }
 
-FileLines::~FileLines() {
+InputFile::~InputFile() {
   if (m_fd >= 0) ::close(m_fd);
+}
+
+Expected<std::size_t> InputFile::read(char* out, std::size_t n) const {
+  while (true) {
+    const ssize_t got = ::read(m_fd, out, n);
+    if (got >= 0) return std::size_t(got);
+    if (errno != EINTR) return io_error(m_path + ": read failed (" + std::strerror(errno) + ")");
+  }
+}
+
+Expected<FileLines> FileLines::open(const std::filesystem::path& path, std::size_t buffer_bytes) {
+  PAPILIO_TRY(InputFile file, InputFile::open(path));
+  return FileLines(std::move(file), buffer_bytes);
 }
 
 // Moves the unread tail to the front and reads more after it; grows the buffer when a single line
@@ -53,18 +55,15 @@ bool FileLines::refill() {
     m_begin = 0;
   }
   if (m_end == m_buffer.size()) m_buffer.resize(m_buffer.size() * 2);
-  while (true) {
-    const ssize_t n = ::read(m_fd, m_buffer.data() + m_end, m_buffer.size() - m_end);
-    if (n < 0 && errno == EINTR) continue;
-    if (n < 0) {
-      m_status = io_error(m_path + ": read failed (" + std::strerror(errno) + ")");
-      m_eof = true;
-      return false;
-    }
-    if (n == 0) m_eof = true;
-    m_end += std::size_t(n);
-    return n > 0;
+  auto n = m_file.read(m_buffer.data() + m_end, m_buffer.size() - m_end);
+  if (!n) {
+    m_status = n.error();
+    m_eof = true;
+    return false;
   }
+  if (*n == 0) m_eof = true;
+  m_end += *n;
+  return *n > 0;
 }
 
 bool FileLines::next(std::string_view& line) {
