@@ -31,23 +31,26 @@ def write_capture(path, n_frames):
 
 
 def best_of(runs, work):
-    times = []
+    """Best wall time of `runs` runs, and the CPU time (every thread) of that run."""
+    best = (float("inf"), 0.0)
     for _ in range(runs):
-        start = time.perf_counter()
+        wall, cpu = time.perf_counter(), time.process_time()
         work()
-        times.append(time.perf_counter() - start)
-    return min(times)
+        best = min(best, (time.perf_counter() - wall, time.process_time() - cpu))
+    return best
 
 
 def read_ratios(path):
-    ours = best_of(3, lambda: papilio.read(path))
-    loadtxt = best_of(3, lambda: np.loadtxt(path))
-    pandas_c = best_of(3, lambda: pandas.read_csv(path, sep=" ", header=None, engine="c"))
+    (ours, ours_cpu) = best_of(3, lambda: papilio.read(path))
+    (loadtxt, loadtxt_cpu) = best_of(3, lambda: np.loadtxt(path))
+    (pandas_c, pandas_cpu) = best_of(3, lambda: pandas.read_csv(path, sep=" ", header=None, engine="c"))
     same = np.array_equal(papilio.read(path).positions.reshape(-1, 9), np.loadtxt(path))
     mb = os.path.getsize(path) / 1e6
-    print(f"read {mb:.0f} MB: papilio {ours:.3f} s ({mb / ours:.0f} MB/s), numpy.loadtxt {loadtxt:.3f} s, "
-          f"pandas.read_csv(engine='c') {pandas_c:.3f} s; identical values: {same}")
-    print(f"  papilio vs loadtxt {loadtxt / ours:.2f}x, vs pandas {pandas_c / ours:.2f}x (target >= 3x both)")
+    print(f"read {mb:.0f} MB (wall, best of 3; CPU of that run): papilio {ours:.3f} s ({ours_cpu:.3f} s CPU), "
+          f"numpy.loadtxt {loadtxt:.3f} s ({loadtxt_cpu:.3f}), pandas.read_csv(engine='c') {pandas_c:.3f} s "
+          f"({pandas_cpu:.3f}); identical values: {same}")
+    print(f"  papilio vs loadtxt {loadtxt / ours:.2f}x, vs pandas {pandas_c / ours:.2f}x (target >= 3x both); "
+          f"CPU {loadtxt_cpu / ours_cpu:.2f}x, {pandas_cpu / ours_cpu:.2f}x")
 
 
 def view_check(path):
@@ -58,7 +61,7 @@ def view_check(path):
 
 
 def thread_ratio():
-    capture, _ = papilio.synth(seed=11, duration_s=60)
+    capture, _ = papilio.synth(seed=11, duration_s=200)
     captures = [capture, capture.copy()]
 
     def serial():
@@ -72,8 +75,8 @@ def thread_ratio():
         for w in workers:
             w.join()
 
-    one, two = best_of(3, serial), best_of(3, parallel)
-    print(f"process two 30,000-frame captures: one thread {one:.3f} s, two threads {two:.3f} s = "
+    one, two = best_of(3, serial)[0], best_of(3, parallel)[0]
+    print(f"process two 100,000-frame captures: one thread {one:.3f} s, two threads {two:.3f} s = "
           f"{one / two:.2f}x (target >= 1.6x)")
 
 

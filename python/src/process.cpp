@@ -29,7 +29,7 @@ ProcessOutput process(const Capture& capture, const pipeline::ProcessOverrides& 
 }  // namespace
 
 void bind_process(py::module_& m) {
-  py::class_<ProcessOutput>(m, "ProcessResult", "What papilio.process returns.")
+  py::class_<ProcessOutput>(m, "ProcessResult", "What papilio.process returns: the processed capture, the --json summary, the notes and the printed table.")
       .def_readonly("capture", &ProcessOutput::capture, "the processed papilio.Capture")
       .def_readonly("summary", &ProcessOutput::summary,
                     "dict: the summary `papilio process --json` writes (parameters, frames, markers, notes)")

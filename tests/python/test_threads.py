@@ -10,8 +10,8 @@ import papilio
 
 @pytest.fixture(scope="module")
 def long_capture():
-    """A 60 s synthetic capture (30,000 frames): processing it takes about a second."""
-    capture, _ = papilio.synth(seed=11, duration_s=60)
+    """A 200 s synthetic capture (100,000 frames): processing it on one core takes about 0.7 s."""
+    capture, _ = papilio.synth(seed=11, duration_s=200)
     return capture
 
 

@@ -49,20 +49,25 @@ void parse_piece(Piece& piece, const std::string& source) {
   piece.n_lines = lines.line_number();
 }
 
-// Cuts `text` (whole lines) into about n pieces at line ends.
-std::vector<Piece> cut(std::string_view text, std::size_t n) {
-  std::vector<Piece> pieces;
+// Cuts `text` (whole lines) into about pieces.size() pieces at line ends; each piece keeps its
+// rows' storage from the previous block (fresh pages cost a fault each).
+void cut(std::string_view text, std::vector<Piece>& pieces) {
+  const std::size_t n = pieces.size();
   std::size_t begin = 0;
-  for (std::size_t i = 1; i <= n && begin < text.size(); ++i) {
-    std::size_t end = i == n ? text.size() : std::max(begin, text.size() * i / n);
+  for (std::size_t i = 0; i < n; ++i) {
+    std::size_t end = i + 1 == n ? text.size() : std::max(begin, text.size() * (i + 1) / n);
     if (end < text.size()) {
       const std::size_t nl = text.find('\n', end);
       end = nl == std::string_view::npos ? text.size() : nl + 1;
     }
-    pieces.emplace_back().text = text.substr(begin, end - begin);
+    Piece& p = pieces[i];
+    p.text = text.substr(begin, end - begin);
+    p.rows.clear();
+    p.rows.reserve(p.text.size() / 2 + k_txt_columns);  // the most rows the text can hold; untouched pages are free
+    p.leading_comments.clear();
+    p.n_lines = p.bad_line = p.first_frame = 0;
     begin = end;
   }
-  return pieces;
 }
 
 class TxtBlocks {
@@ -74,7 +79,9 @@ class TxtBlocks {
   Status add(std::string_view text, std::size_t file_bytes, std::size_t bytes_done) {
     const std::size_t n = std::clamp<std::size_t>(text.size() / std::max<std::size_t>(1, m_options.min_piece_bytes), 1,
                                                   thread_count(m_options.n_threads));
-    std::vector<Piece> pieces = cut(text, n);
+    std::vector<Piece>& pieces = m_pieces;
+    pieces.resize(n);
+    cut(text, pieces);
     parallel_for(pieces.size(), m_options.n_threads, [&](std::size_t i) { parse_piece(pieces[i], m_source); });
     std::size_t new_frames = 0;
     for (Piece& p : pieces) {
@@ -136,6 +143,7 @@ class TxtBlocks {
   CaptureBuilder m_builder;
   TxtHeader m_header;
   std::size_t m_lines = 0;  // lines of the file before the current block
+  std::vector<Piece> m_pieces;
 };
 
 }  // namespace
