@@ -5,6 +5,7 @@
 #include <papilio/core/atomic_file.hpp>
 #include <papilio/core/json_text.hpp>
 #include <papilio/fill/registry.hpp>
+#include <papilio/pipeline/bench_faults.hpp>
 #include <papilio/pipeline/bench_fill.hpp>
 
 #include "command.hpp"
@@ -21,14 +22,44 @@ struct BenchArgs {
   InputOptions input_options;
 };
 
+Status check_outputs(const BenchArgs& args) {
+  for (const auto* out : {&args.json_out, &args.csv_out})
+    if (*out)
+      for (const auto& in : args.inputs) PAPILIO_CHECK(check_not_same_file(in, **out));
+  return {};
+}
+
+// --protocol faults: the clean stage against injected tracker faults (docs/benchmark.md).
+Status run_fault_bench(const BenchArgs& args) {
+  const pipeline::BenchSettings& s = args.settings;
+  pipeline::FaultBenchOptions options;
+  options.seeds = pipeline::seed_list(s.first_seed, s.n_seeds);
+  options.fill.step_m = s.step_m;
+  options.n_threads = s.n_threads;
+  if (s.methods.size() > 1) return usage_error("--protocol faults scores one fill method (--methods NAME)");
+  if (!s.methods.empty()) options.fill.method = s.methods.front();
+  if (args.csv_out) return usage_error("--protocol faults writes --json, not --csv");
+  PAPILIO_CHECK(options.validate());
+  PAPILIO_TRY(const io::ReadOptions read, to_read_options(args.input_options));
+  PAPILIO_CHECK(check_outputs(args));
+  std::vector<std::string> warnings;
+  auto flights = pipeline::load_truth_flights({args.inputs.begin(), args.inputs.end()}, read, warnings);
+  print_warnings(warnings);
+  if (!flights) return flights.error();
+  PAPILIO_TRY(const pipeline::FaultBenchResult result, pipeline::run_fault_bench(*flights, options));
+  (args.json_out == "-" ? std::cerr : std::cout) << pipeline::format_fault_bench(result);
+  if (args.json_out)
+    PAPILIO_CHECK(write_file_atomic(*args.json_out, json_text(pipeline::fault_bench_json(result), 2) + "\n"));
+  return {};
+}
+
 Status run_bench_fill(const BenchArgs& args) {
+  if (args.settings.protocol == "faults") return run_fault_bench(args);
   pipeline::BenchSettings settings = args.settings;
   settings.smooth_paper = !args.no_smooth;
   PAPILIO_TRY(const tune::BenchOptions options, pipeline::make_bench_options(settings));
   PAPILIO_TRY(const io::ReadOptions read, to_read_options(args.input_options));
-  for (const auto* out : {&args.json_out, &args.csv_out})
-    if (*out)
-      for (const auto& in : args.inputs) PAPILIO_CHECK(check_not_same_file(in, **out));
+  PAPILIO_CHECK(check_outputs(args));
   std::vector<std::string> warnings;
   const std::vector<std::filesystem::path> paths(args.inputs.begin(), args.inputs.end());
   auto result = pipeline::bench_fill_files(paths, read, options, warnings);
@@ -47,18 +78,19 @@ void add_bench_fill(CLI::App& app, Action& action) {
   auto* sub = app.add_subcommand("bench-fill", "gap-fill benchmark on complete flights: wipe the left wing by a "
                                                "seeded protocol, refill with every method, score (Eq. 5-6)");
   auto args = std::make_shared<BenchArgs>();
+  pipeline::BenchSettings& s = args->settings;
   sub->add_option("data", args->inputs, "complete flights (a flight with gaps is cut to its longest complete stretch)")
       ->required();
-  sub->add_option("--protocol", args->settings.protocol, "random30, random60, phase, both-wings")->capture_default_str();
-  sub->add_option("--seeds", args->settings.n_seeds, "number of seeds (gap layouts) per flight")->capture_default_str()->check(CLI::Range(1, 1000));
-  sub->add_option("--first-seed", args->settings.first_seed, "first seed; the others follow")->capture_default_str();
-  sub->add_option("--methods", args->settings.methods, "comma-separated fill methods (default: all: " + fill::fill_method_names() + ")")
+  sub->add_option("--protocol", s.protocol, "random30, random60, phase, both-wings, faults (the clean stage; docs/benchmark.md)")->capture_default_str();
+  sub->add_option("--seeds", s.n_seeds, "number of seeds (gap layouts) per flight")->capture_default_str()->check(CLI::Range(1, 1000));
+  sub->add_option("--first-seed", s.first_seed, "first seed; the others follow")->capture_default_str();
+  sub->add_option("--methods", s.methods, "comma-separated fill methods (default: all: " + fill::fill_method_names() + ")")
       ->delimiter(',');
-  sub->add_option("--step-m", args->settings.step_m, "fill step m (paper's method)")->capture_default_str();
-  sub->add_option("--sg-window", args->settings.sg_window, "smoothing window n after the paper's fill")->capture_default_str();
-  sub->add_option("--sg-order", args->settings.sg_order, "smoothing order k after the paper's fill")->capture_default_str();
+  sub->add_option("--step-m", s.step_m, "fill step m (paper's method)")->capture_default_str();
+  sub->add_option("--sg-window", s.sg_window, "smoothing window n after the paper's fill")->capture_default_str();
+  sub->add_option("--sg-order", s.sg_order, "smoothing order k after the paper's fill")->capture_default_str();
   sub->add_flag("--no-smooth", args->no_smooth, "score the paper's method as filled, without smoothing");
-  sub->add_option("--threads", args->settings.n_threads, "worker threads (0 = all cores)")->capture_default_str();
+  sub->add_option("--threads", s.n_threads, "worker threads (0 = all cores)")->capture_default_str();
   sub->add_option("--json", args->json_out, "write the results as JSON to OUT ('-' = stdout only)")->type_name("OUT");
   sub->add_option("--csv", args->csv_out, "write one row per method, flight and seed to OUT")->type_name("OUT");
   add_input_options(sub, args->input_options);

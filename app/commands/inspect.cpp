@@ -22,7 +22,7 @@ struct InspectArgs {
 Status run_inspect(const InspectArgs& args) {
   PAPILIO_TRY(const io::ReadOptions options, to_read_options(args.input_options));
   PAPILIO_TRY(const Capture capture, io::read_capture(args.input, options));
-  const pipeline::InspectReport report = pipeline::inspect(capture);
+  PAPILIO_TRY(const pipeline::InspectReport report, pipeline::inspect(capture));
   print_warnings(report.summary.warnings);
   const std::string text = pipeline::inspect_text(report);
   if (!args.json_out) {

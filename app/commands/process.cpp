@@ -15,6 +15,7 @@
 #include <papilio/io/capture_io.hpp>
 #include <papilio/pipeline/process.hpp>
 
+#include "clean_options.hpp"
 #include "command.hpp"
 #include "input_options.hpp"
 
@@ -29,6 +30,7 @@ struct ProcessArgs {
   bool no_smooth = false;
   bool timings = false;
   bool extrapolate = false;
+  CleanArgs clean;
   InputOptions input_options;
 };
 
@@ -36,6 +38,8 @@ struct ProcessArgs {
 Expected<pipeline::ProcessOptions> process_options(const ProcessArgs& args) {
   pipeline::ProcessOverrides o{args.method, args.step_m, args.max_gap_frames, args.sg_window, args.sg_order,
                                std::nullopt, !args.no_smooth, args.extrapolate};
+  if (args.clean.no_clean) o.clean = false;
+  o.clean_options = to_clean_options(args.clean);
   std::optional<std::filesystem::path> params;
   if (args.params) params = *args.params;
   return pipeline::resolve_process_options(params, o);
@@ -50,11 +54,14 @@ Status run_process(const ProcessArgs& args) {
   PAPILIO_TRY(Capture capture, io::read_capture(args.input, read_options));
   const double read_s = pipeline::seconds_since(read_start);
   print_warnings(capture.warnings);
+  const std::size_t n_warnings = capture.warnings.size();
   PAPILIO_TRY(const pipeline::ProcessResult result, pipeline::process(std::move(capture), options));
+  print_warnings({result.capture.warnings.begin() + std::ptrdiff_t(std::min(n_warnings, result.capture.warnings.size())),
+                  result.capture.warnings.end()});
   const auto write_start = std::chrono::steady_clock::now();
   PAPILIO_CHECK(io::write_capture(args.output, result.capture));
   if (args.timings)
-    std::cerr << nlohmann::json{{"read_s", read_s}, {"fill_s", result.seconds.fill_s},
+    std::cerr << nlohmann::json{{"read_s", read_s}, {"clean_s", result.seconds.clean_s}, {"fill_s", result.seconds.fill_s},
                                 {"smooth_s", result.seconds.smooth_s}, {"write_s", pipeline::seconds_since(write_start)}}.dump()
               << "\n";
   const bool json_to_stdout = args.json_out && *args.json_out == "-";
@@ -91,6 +98,7 @@ void add_process(CLI::App& app, Action& action) {
       ->type_name("FILE");
   sub->add_option("--json", args->json_out, "also write the summary as JSON to OUT ('-' = stdout only)")
       ->type_name("OUT");
+  add_clean_options(sub, args->clean, true);
   add_input_options(sub, args->input_options);
   on_select(sub, action, [args] { return run_process(*args); });
 }

@@ -114,6 +114,7 @@ void apply_keywords(Options& options, const py::dict& kwargs, const std::vector<
 
 // The parts of the module, each in its own file.
 void bind_capture(py::module_& m);
+void bind_clean(py::module_& m);
 void bind_io(py::module_& m);
 void bind_process(py::module_& m);
 void bind_analysis(py::module_& m);

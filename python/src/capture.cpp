@@ -54,6 +54,28 @@ py::array trajectory(py::handle self, const std::string& name) {
   return view(c.series(*index, 0).data(), {n, 3}, {d, n * d}, self);
 }
 
+// The sparse clean record as a dense frames x markers array of CleanKind values (a new array).
+py::array clean_kind(const Capture& c) {
+  py::array_t<std::uint8_t> kinds({py::ssize_t(c.n_frames()), py::ssize_t(c.n_markers())});
+  auto out = kinds.mutable_unchecked<2>();
+  for (py::ssize_t f = 0; f < out.shape(0); ++f)
+    for (py::ssize_t m = 0; m < out.shape(1); ++m) out(f, m) = 0;
+  for (std::size_t m = 0; m < c.n_markers() && m < c.clean.n_marker_slots(); ++m)
+    for (const auto& [frame, entry] : c.clean.marker_entries(m)) out(py::ssize_t(frame), py::ssize_t(m)) = std::uint8_t(entry.kind);
+  return kinds;
+}
+
+py::list clean_record(const Capture& c) {
+  py::list out;
+  for (std::size_t m = 0; m < c.n_markers() && m < c.clean.n_marker_slots(); ++m)
+    for (const auto& [frame, entry] : c.clean.marker_entries(m))
+      out.append(py::dict(py::arg("frame") = frame, py::arg("marker") = c.marker(m).name,
+                          py::arg("kind") = std::string(to_string(entry.kind)),
+                          py::arg("detail") = std::string(c.clean.detail(entry)),
+                          py::arg("raw_mm") = py::make_tuple(entry.raw_mm.x(), entry.raw_mm.y(), entry.raw_mm.z())));
+  return out;
+}
+
 std::vector<std::string> roles(const Capture& c) {
   std::vector<std::string> out;
   for (const Marker& m : c.markers()) out.emplace_back(to_string(m.role));
@@ -126,6 +148,12 @@ void bind_capture(py::module_& m) {
       .def_property_readonly("error_mm", &error_mm,
                              "numpy float32 (frames, markers): estimated error of each filled sample in mm, NaN "
                              "where none is known; a view, no copy")
+      .def_property_readonly("clean_kind", &clean_kind,
+                             "numpy uint8 (frames, markers): papilio.CleanKind of each sample (what the clean stage "
+                             "did; a new array built from the sparse record)")
+      .def_property_readonly("clean_record", &clean_record,
+                             "every sample the clean stage changed: [{'frame', 'marker', 'kind', 'detail', "
+                             "'raw_mm': the input's (x, y, z)}]")
       .def("trajectory", &trajectory, py::arg("name"),
            "numpy (frames, 3) view of one marker, by marker name or role name ('thorax', 'right_wing', ...)")
       .def_property_readonly("markers", &names, "marker names")

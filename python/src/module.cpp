@@ -55,6 +55,7 @@ PYBIND11_MODULE(_papilio, m) {
   m.attr("__version__") = PAPILIO_VERSION;
   python::bind_errors(m);
   python::bind_capture(m);
+  python::bind_clean(m);
   python::bind_io(m);
   python::bind_process(m);
   python::bind_analysis(m);

@@ -19,7 +19,7 @@ pipeline::ReportCaptures report_captures(const Capture& capture, const Capture* 
   std::vector<std::string> notes;
   std::optional<Capture> before;
   if (raw) before = *raw;
-  return take(pipeline::prepare_report_captures(capture, std::move(before), process, notes));
+  return take(pipeline::prepare_report_captures(capture, std::move(before), process, pipeline::ProcessOptions{}, notes));
 }
 
 std::string report_html(const Capture& capture, const Capture* raw, bool process, const std::optional<std::string>& file) {

@@ -1,5 +1,6 @@
 // papilio.process: the fill and smoothing of `papilio process`, its summary as the CLI's --json.
 #include "bindings.hpp"
+#include "clean_options.hpp"
 
 #include <papilio/pipeline/process.hpp>
 
@@ -41,20 +42,28 @@ void bind_process(py::module_& m) {
       "process",
       [](const Capture& capture, std::optional<std::string> method, std::optional<std::size_t> step_m,
          std::optional<std::size_t> sg_window, std::optional<std::size_t> sg_order,
-         std::optional<std::size_t> max_gap_frames, bool smooth, bool extrapolate,
+         std::optional<std::size_t> max_gap_frames, py::object clean, bool smooth, bool extrapolate,
          std::optional<std::filesystem::path> params, std::size_t threads) {
-        const pipeline::ProcessOverrides overrides{method, step_m, max_gap_frames, sg_window, sg_order,
-                                                   threads, smooth, extrapolate};
+        pipeline::ProcessOverrides overrides{method, step_m, max_gap_frames, sg_window, sg_order,
+                                             threads, smooth, extrapolate};
+        if (py::isinstance<py::dict>(clean)) {
+          overrides.clean_options = clean_options(clean.cast<py::dict>(), "process");
+        } else if (!clean.is_none()) {
+          if (!py::isinstance<py::bool_>(clean)) throw py::type_error("process(): clean= must be bool or dict");
+          overrides.clean = clean.cast<bool>();
+        }
         return process(capture, overrides, params);
       },
       py::arg("capture"), py::kw_only(), py::arg("method") = py::none(), py::arg("step_m") = py::none(),
       py::arg("sg_window") = py::none(), py::arg("sg_order") = py::none(), py::arg("max_gap_frames") = py::none(),
-      py::arg("smooth") = defaults.smooth_enabled, py::arg("extrapolate") = defaults.fill.extrapolate,
+      py::arg("clean") = py::none(), py::arg("smooth") = defaults.smooth_enabled, py::arg("extrapolate") = defaults.fill.extrapolate,
       py::arg("params") = py::none(), py::arg("threads") = defaults.n_threads,
       ("process(capture, *, method=None, step_m=None, sg_window=None, sg_order=None, max_gap_frames=None, "
-       "smooth=True, extrapolate=False, params=None, threads=0) -> ProcessResult\n\n"
-       "Fills the gaps and smooths, as `papilio process` (the input capture is not changed). None keeps the "
-       "default, or the value in the params file (the --params JSON of `papilio tune --params-out`):\n"
+       "clean=None, smooth=True, extrapolate=False, params=None, threads=0) -> ProcessResult\n\n"
+       "Cleans, fills the gaps and smooths, as `papilio process` (the input capture is not changed). None keeps "
+       "the default, or the value in the params file (the --params JSON of `papilio tune --params-out`):\n"
+       "    clean: True / False runs or skips the clean stage (--no-clean; default on), a dict runs it with "
+       "those options (papilio.clean's keywords)\n"
        "    method: fill method, default '" + defaults.fill.method + "' (papilio, paper, spline, xgboost)\n"
        "    step_m: m, the body axis r_t(i+m) - r_t(i) in frames (default " + std::to_string(defaults.fill.step_m) + ")\n"
        "    sg_window, sg_order: Savitzky-Golay window n (odd) and order k < n (default " +

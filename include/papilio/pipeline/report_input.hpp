@@ -1,7 +1,7 @@
 #pragma once
 // The capture that `papilio report`, `export` and `plot` (and Python's papilio.report / export)
-// draw: the input as it is, or filled and smoothed first (the default ProcessOptions, as
-// `papilio process` with no flags), the input then being the raw capture drawn against it.
+// draw: the input as it is, or cleaned, filled and smoothed first (as `papilio process`), the
+// input then being the raw capture drawn against it.
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -10,6 +10,7 @@
 #include <papilio/core/capture.hpp>
 #include <papilio/core/expected.hpp>
 #include <papilio/io/capture_io.hpp>
+#include <papilio/pipeline/process.hpp>
 
 namespace papilio::pipeline {
 
@@ -18,9 +19,11 @@ struct ReportCaptures {
   std::optional<Capture> raw;  // the capture before the fill, when known
 };
 
-// `input` unchanged, or with `process` pipeline::process(input) and `raw` defaulting to `input`.
-// The processing's notes are appended to `notes`. Fails as pipeline::process does.
+// `input` unchanged, or with `process` pipeline::process(input, process_options) and `raw`
+// defaulting to `input`. The processing's notes are appended to `notes`. Fails as
+// pipeline::process does.
 Expected<ReportCaptures> prepare_report_captures(Capture input, std::optional<Capture> raw, bool process,
+                                                 const ProcessOptions& process_options,
                                                  std::vector<std::string>& notes);
 
 // Reads `input` (and `raw_path`) with `read`, then prepare_report_captures. The captures' warnings,
@@ -28,6 +31,7 @@ Expected<ReportCaptures> prepare_report_captures(Capture input, std::optional<Ca
 Expected<ReportCaptures> load_report_captures(const std::filesystem::path& input,
                                               const std::optional<std::filesystem::path>& raw_path,
                                               const io::ReadOptions& read, bool process,
+                                              const ProcessOptions& process_options,
                                               std::vector<std::string>& warnings);
 
 }  // namespace papilio::pipeline
