@@ -63,7 +63,7 @@ void write(const Capture& capture, const std::filesystem::path& path, std::optio
 }
 
 py::object inspect(const Capture& capture) {
-  const nlohmann::json json = without_gil([&] { return pipeline::inspect_json(pipeline::inspect(capture)); });
+  const nlohmann::json json = without_gil([&] { return pipeline::inspect_json(take(pipeline::inspect(capture))); });
   return to_python(json);
 }
 
@@ -94,7 +94,7 @@ void bind_io(py::module_& m) {
         ".fill.tsv sidecar), as `papilio process -o` does.");
   m.def("inspect", &inspect, py::arg("capture"),
         "What `papilio inspect --json` says of a capture, as a dict: format, source, rate, frames, markers with "
-        "roles, missing frames and gaps, metadata, warnings, and the mirror check.");
+        "roles, missing frames and gaps, metadata, warnings, the mirror check and the clean stage's preview.");
 }
 
 }  // namespace papilio::python
