@@ -3,7 +3,7 @@ butterflies with papilio's C++ library (the same code and numbers as the `papili
 
     import papilio
     capture = papilio.read("flight05.txt")            # any format papilio reads
-    result = papilio.process(capture)                 # fill the gaps, smooth (papilio process)
+    result = papilio.process(capture)                 # clean, fill the gaps, smooth (papilio process)
     result.capture.positions                          # numpy (frames, markers, 3), mm, NaN missing
     papilio.analyze(result.capture)["velocity_m_s"]   # papilio analyze --json, this flight's entry
 
@@ -12,6 +12,7 @@ adds Capture.to_pandas (a DataFrame view of the positions).
 """
 from ._papilio import (  # noqa: F401  (the public API)
     Capture,
+    CleanKind,
     DataError,
     Error,
     FileError,
@@ -21,6 +22,7 @@ from ._papilio import (  # noqa: F401  (the public API)
     __version__,
     analyze,
     bench_fill,
+    clean,
     export,
     figures,
     inspect,
@@ -34,8 +36,8 @@ from ._papilio import (  # noqa: F401  (the public API)
 )
 
 __all__ = [
-    "Capture", "DataError", "Error", "FileError", "FillMethod", "ProcessResult", "UsageError",
-    "analyze", "bench_fill", "export", "figures", "inspect", "process", "read", "report", "synth",
+    "Capture", "CleanKind", "DataError", "Error", "FileError", "FillMethod", "ProcessResult", "UsageError",
+    "analyze", "bench_fill", "clean", "export", "figures", "inspect", "process", "read", "report", "synth",
     "table2", "tune", "write",
 ]
 

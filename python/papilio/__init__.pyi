@@ -35,6 +35,13 @@ class FillMethod(enum.IntEnum):
     xgboost = 8
     model = 9
 
+class CleanKind(enum.IntEnum):
+    none = 0
+    relabelled = 1
+    rejected = 2
+    fragment = 3
+    moved = 4
+
 class Capture:
     """Frames x markers x xyz in mm (NaN missing) with names, roles, rate, fill record, metadata."""
     @property
@@ -43,6 +50,10 @@ class Capture:
     def fill_method(self) -> npt.NDArray[np.uint8]: ...  # (frames, markers), FillMethod values
     @property
     def error_mm(self) -> npt.NDArray[np.float32]: ...  # (frames, markers), NaN = no estimate
+    @property
+    def clean_kind(self) -> npt.NDArray[np.uint8]: ...  # (frames, markers), CleanKind values
+    @property
+    def clean_record(self) -> list[dict[str, Any]]: ...  # frame, marker, kind, detail, raw_mm
     def trajectory(self, name: str) -> npt.NDArray[np.float64]: ...  # (frames, 3), by name or role
     @property
     def markers(self) -> list[str]: ...
@@ -84,11 +95,15 @@ def read(path: _Path, *, format: str | None = ..., rate_hz: float | None = ..., 
          markers_map: _Path | None = ..., roles: dict[str, str] = ..., thorax: str = ..., right_wing: str = ...,
          left_wing: str = ..., right_wing_dorsal: str = ..., right_wing_ventral: str = ...,
          left_wing_dorsal: str = ..., left_wing_ventral: str = ...) -> Capture: ...
+def clean(capture: Capture, *, swaps: bool = ..., spikes: bool = ..., fragments: bool = ...,
+          fragment_names: Sequence[str] = ..., axis_step_frames: int = ..., spike_floor_mm: float = ...,
+          spike_threshold: float = ..., distance_floor_mm: float = ..., distance_threshold: float = ...,
+          switch_cost: float = ...) -> tuple[Capture, dict[str, Any]]: ...
 def write(capture: Capture, path: _Path, *, format: str | None = None) -> None: ...
 def inspect(capture: Capture) -> dict[str, Any]: ...
 def process(capture: Capture, *, method: str | None = None, step_m: int | None = None,
             sg_window: int | None = None, sg_order: int | None = None, max_gap_frames: int | None = None,
-            smooth: bool = True, extrapolate: bool = False, params: _Path | None = None,
+            clean: bool | dict[str, Any] | None = None, smooth: bool = True, extrapolate: bool = False, params: _Path | None = None,
             threads: int = 0) -> ProcessResult: ...
 @overload
 def analyze(captures: Capture, *, file: str | None = None, body_axis_step: int | None = None,
