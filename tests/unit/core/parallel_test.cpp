@@ -2,6 +2,9 @@
 
 #include <atomic>
 #include <cstddef>
+#include <mutex>
+#include <set>
+#include <thread>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -42,6 +45,28 @@ TEST(ParallelBlocks, NestedInsideAJobRunsOnThatWorker) {
     });
   });
   for (std::size_t i = 0; i < seen.size(); ++i) ASSERT_EQ(seen[i], 1) << i;
+}
+
+TEST(ThreadLimit, CapsTheLoopsOfItsThreadAndRestoresTheOuterLimit) {
+  EXPECT_EQ(thread_count(4), 4u);
+  {
+    const ThreadLimit one(1);
+    EXPECT_EQ(thread_count(4), 1u);
+    EXPECT_EQ(thread_count(0), 1u);
+    std::set<std::thread::id> workers;
+    std::mutex lock;
+    parallel_for(64, 4, [&](std::size_t) {
+      const std::lock_guard<std::mutex> guard(lock);
+      workers.insert(std::this_thread::get_id());
+    });
+    EXPECT_EQ(workers, std::set<std::thread::id>{std::this_thread::get_id()});
+    {
+      const ThreadLimit three(3);
+      EXPECT_EQ(thread_count(8), 3u);
+    }
+    EXPECT_EQ(thread_count(8), 1u);
+  }
+  EXPECT_EQ(thread_count(4), 4u);
 }
 
 }  // namespace
