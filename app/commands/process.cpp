@@ -36,8 +36,9 @@ struct ProcessArgs {
 
 // Defaults, then --params FILE, then the explicit flags.
 Expected<pipeline::ProcessOptions> process_options(const ProcessArgs& args) {
-  pipeline::ProcessOverrides o{args.method, args.step_m, args.max_gap_frames, args.sg_window, args.sg_order,
-                               std::nullopt, !args.no_smooth, args.extrapolate};
+  pipeline::ProcessOverrides o{.method = args.method, .step_m = args.step_m, .max_gap_frames = args.max_gap_frames,
+                               .sg_window = args.sg_window, .sg_order = args.sg_order, .smooth = !args.no_smooth,
+                               .extrapolate = args.extrapolate};
   if (args.clean.no_clean) o.clean = false;
   o.clean_options = to_clean_options(args.clean);
   std::optional<std::filesystem::path> params;

@@ -44,8 +44,9 @@ void bind_process(py::module_& m) {
          std::optional<std::size_t> sg_window, std::optional<std::size_t> sg_order,
          std::optional<std::size_t> max_gap_frames, py::object clean, bool smooth, bool extrapolate,
          std::optional<std::filesystem::path> params, std::size_t threads) {
-        pipeline::ProcessOverrides overrides{method, step_m, max_gap_frames, sg_window, sg_order,
-                                             threads, smooth, extrapolate};
+        pipeline::ProcessOverrides overrides{.method = method, .step_m = step_m, .max_gap_frames = max_gap_frames,
+                                             .sg_window = sg_window, .sg_order = sg_order, .n_threads = threads,
+                                             .smooth = smooth, .extrapolate = extrapolate};
         if (py::isinstance<py::dict>(clean)) {
           overrides.clean_options = clean_options(clean.cast<py::dict>(), "process");
         } else if (!clean.is_none()) {
