@@ -17,7 +17,7 @@ foreach(file IN LISTS papilio_pytest_files)
            WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
   set_tests_properties(python.${name} PROPERTIES ENVIRONMENT "${papilio_python_env}" TIMEOUT 600 LABELS python)
 endforeach()
-# Wall-time ratios of threads: alone on the machine.
+# Wall times of threads: alone on the machine.
 set_tests_properties(python.test_threads PROPERTIES RUN_SERIAL TRUE)
 
 # docs/examples/quickstart.ipynb, every cell executed; a failing cell fails the test. The executed

@@ -1,5 +1,5 @@
-"""Long calls release the GIL: other Python threads run meanwhile, and two threads processing two
-captures take about the time of one."""
+"""Long calls release the GIL: other Python threads run meanwhile, and two threads process two
+captures at the same time."""
 import threading
 import time
 
@@ -32,31 +32,25 @@ def test_python_runs_while_papilio_processes(long_capture):
     assert longest_stall_s < 0.25 * call_s, f"main thread stalled {longest_stall_s:.3f} s of {call_s:.3f} s"
 
 
-def best_of(runs, work):
-    times = []
-    for _ in range(runs):
+def test_two_threads_process_two_captures_at_once(long_capture):
+    """Both calls are in flight together: with the GIL held, the second could start only when the
+    first returned (intervals disjoint). Issue 16's throughput target (two threads >= 1.6x one on
+    two cores) is measured by bench/python_read.py: it needs both cores free, which a shared
+    machine does not promise a test."""
+    spans = {}
+
+    def run(name, capture):
         start = time.perf_counter()
-        work()
-        times.append(time.perf_counter() - start)
-    return min(times)
+        papilio.process(capture, threads=1)
+        spans[name] = (start, time.perf_counter())
 
-
-def test_two_threads_process_two_captures_in_parallel(long_capture):
-    """Issue 16's target is 1.6x on two cores (bench/python_read.py reports the ratio); the test
-    asserts 1.2x, which a held GIL (1.0x) cannot reach. ctest runs it alone (RUN_SERIAL); another
-    tenant's load can still take the margin (measured 1.27x beside a -j2 build)."""
-    captures = [long_capture, long_capture.copy()]
-
-    def serial():
-        for c in captures:
-            papilio.process(c, threads=1)
-
-    def parallel():
-        threads = [threading.Thread(target=papilio.process, args=(c,), kwargs={"threads": 1}) for c in captures]
-        for t in threads:
-            t.start()
-        for t in threads:
-            t.join()
-
-    one, two = best_of(3, serial), best_of(3, parallel)
-    assert one / two >= 1.2, f"one thread {one:.3f} s, two threads {two:.3f} s: {one / two:.2f}x"
+    threads = [threading.Thread(target=run, args=(name, c)) for name, c in (("a", long_capture),
+                                                                             ("b", long_capture.copy()))]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    (a0, a1), (b0, b1) = spans["a"], spans["b"]
+    overlap = min(a1, b1) - max(a0, b0)
+    shorter = min(a1 - a0, b1 - b0)
+    assert overlap > 0.5 * shorter, f"calls overlapped {overlap:.3f} s of {shorter:.3f} s"
