@@ -91,7 +91,8 @@ class ProcessResult:
     @property
     def text(self) -> str: ...
 
-def read(path: _Path, *, format: str | None = ..., rate_hz: float | None = ..., guess_roles: bool = ...,
+def read(path: _Path, *, format: str | None = ..., rate_hz: float | None = ..., up_axis: str | None = ...,
+         units: str | None = ..., layout: _Path | None = ..., guess_roles: bool = ...,
          markers_map: _Path | None = ..., roles: dict[str, str] = ..., thorax: str = ..., right_wing: str = ...,
          left_wing: str = ..., right_wing_dorsal: str = ..., right_wing_ventral: str = ...,
          left_wing_dorsal: str = ..., left_wing_ventral: str = ...) -> Capture: ...
