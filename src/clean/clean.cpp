@@ -121,7 +121,8 @@ Expected<CleanReport> clean_capture(Capture& capture, const CleanOptions& option
   // This run's changes are counted on a fresh record, then laid over what an earlier clean left.
   CleanRecord earlier = std::move(capture.clean);
   capture.clean = {};
-  const detail::RoleSet roles = detail::find_roles(capture, options.fragment_names);
+  detail::RoleSet roles = detail::find_roles(capture, options.fragment_names);
+  const bool can_place_fragments = detail::screen_roles(capture, roles, report.warnings);
   // The body frame follows the thorax as each check leaves it.
   const auto body = [&] {
     return roles.thorax ? detail::BodyFrame(capture, *roles.thorax, options.axis_step_frames) : detail::BodyFrame{};
@@ -153,7 +154,7 @@ Expected<CleanReport> clean_capture(Capture& capture, const CleanOptions& option
     if (roles.thorax) detail::reject_far_samples(capture, roles, *frame, options, report);
   }
   std::vector<std::size_t> placed;
-  if (options.fragments && !roles.fragments.empty()) {
+  if (options.fragments && !roles.fragments.empty() && can_place_fragments) {
     if (!roles.thorax)
       report.warnings.push_back("fragments not joined: no thorax marker to place them against");
     else

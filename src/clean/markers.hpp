@@ -28,6 +28,11 @@ struct RoleSet {
 };
 RoleSet find_roles(const Capture& capture, const std::vector<std::string>& fragment_names);
 
+// Drops what the checks cannot use, with a warning each: a labelled marker missing in every
+// frame (and its pairs), and the swap and fragment checks when the wings sit on the thorax (median
+// distance under 1 mm: every marker coincident). Returns false when fragments cannot be placed.
+bool screen_roles(const Capture& capture, RoleSet& roles, std::vector<std::string>& warnings);
+
 // Exchanges everything two markers hold at one frame (position, fill, error, quality) and records
 // both changes (relabelled, from the other marker's name, with the input's coordinates). Returns
 // how many samples changed (0-2: exchanging two missing samples changes nothing).

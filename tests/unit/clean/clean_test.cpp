@@ -36,6 +36,8 @@ TEST(Clean, HostileInputsWarnAndChangeNothing) {
   report = clean::clean_capture(same);
   ASSERT_TRUE(report);
   EXPECT_EQ(report->samples_changed(), 0u);
+  ASSERT_FALSE(report->warnings.empty());
+  EXPECT_NE(report->warnings.front().find("sit on the thorax"), std::string::npos) << report->warnings.front();
 
   test::FaultyFlight flight = test::faulty_flight(2, {}, 0.3);
   Capture no_left = flight.faulty;
@@ -43,6 +45,8 @@ TEST(Clean, HostileInputsWarnAndChangeNothing) {
   report = clean::clean_capture(no_left);
   ASSERT_TRUE(report);
   EXPECT_EQ(report->samples[std::size_t(CleanKind::relabelled)], 0u);
+  ASSERT_FALSE(report->warnings.empty());
+  EXPECT_NE(report->warnings.front().find("'LW' has no samples"), std::string::npos) << report->warnings.front();
 }
 
 TEST(Clean, TheReportListsEveryChange) {
