@@ -151,11 +151,13 @@ nlohmann::json score_json(const FaultScore& s) {
   const auto num = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
   return {{"runs", s.runs},
           {"swaps", {{"frames", s.swap_frames}, {"restored", s.swap_restored}, {"restored_share", num(s.swap_restored_share())},
-                     {"false_frames", s.swap_false_frames}}},
+                     {"false_frames", s.swap_false_frames}, {"recall", num(s.swap_restored_share())},
+                     {"precision", num(share(s.swap_restored, s.swap_restored + s.swap_false_frames))}}},
           {"spikes", {{"samples", s.spike_samples}, {"detected", s.spike_detected}, {"rejected", s.rejected},
                       {"recall", num(s.spike_recall())}, {"precision", num(s.spike_precision())}}},
           {"fragments", {{"samples", s.fragment_samples}, {"right", s.fragment_right}, {"wrong", s.fragment_wrong},
-                         {"right_share", num(s.fragment_right_share())}}},
+                         {"right_share", num(s.fragment_right_share())}, {"recall", num(s.fragment_right_share())},
+                         {"precision", num(share(s.fragment_right, s.fragment_right + s.fragment_wrong))}}},
           {"error", {{"with_faults_mm", num(s.error_faults_mm())}, {"without_faults_mm", num(s.error_reference_mm())},
                      {"samples", s.error_samples}}},
           {"untouched", {{"with_faults_mm", num(s.untouched_faults_mm())}, {"without_faults_mm", num(s.untouched_reference_mm())},
@@ -258,6 +260,10 @@ std::string format_fault_bench(const FaultBenchResult& result) {
   const FaultScore total = result.total();
   out += score_line("pooled", total);
   for (std::size_t f = 0; f < result.flights.size(); ++f) out += score_line(result.flights[f], result.flight_total(f));
+  out += fmt::format("precision (pooled): swaps {:.1f}% of relabelled frames were swapped, fragments {:.1f}% of joined "
+                     "samples on their own marker\n",
+                     100 * share(total.swap_restored, total.swap_restored + total.swap_false_frames),
+                     100 * share(total.fragment_right, total.fragment_right + total.fragment_wrong));
   out += fmt::format(
       "targets (pooled): swaps restored >= 97% ({:.1f}%), spike recall >= 95% ({:.1f}%), precision >= 90% ({:.1f}%), "
       "fragments >= 90% ({:.1f}%), error <= 1.2x without faults ({:.2f}x), untouched measured <= 1.5x + 0.05 mm "
