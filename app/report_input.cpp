@@ -1,8 +1,5 @@
 #include "report_input.hpp"
 
-#include <papilio/io/capture_io.hpp>
-#include <papilio/pipeline/process.hpp>
-
 namespace papilio::cli {
 
 void add_report_input(CLI::App* sub, ReportInput& options, bool with_raw) {
@@ -15,27 +12,17 @@ void add_report_input(CLI::App* sub, ReportInput& options, bool with_raw) {
   add_input_options(sub, options.input_options);
 }
 
-Expected<LoadedCaptures> load_report_input(const ReportInput& options) {
+Expected<pipeline::ReportCaptures> load_report_input(const ReportInput& options) {
   PAPILIO_TRY(const io::ReadOptions read, to_read_options(options.input_options));
-  PAPILIO_TRY(Capture input, io::read_capture(options.input, read));
-  print_warnings(input.warnings);
-  LoadedCaptures out;
-  if (options.raw_path) {
-    PAPILIO_TRY(Capture raw, io::read_capture(*options.raw_path, read));
-    out.raw = std::move(raw);
-  }
-  if (!options.process) {
-    out.processed = std::move(input);
-    return out;
-  }
-  if (!out.raw) out.raw = input;
+  std::optional<std::filesystem::path> raw;
+  if (options.raw_path) raw = *options.raw_path;
   pipeline::ProcessOptions process_options;
   process_options.clean = to_clean_options(options.clean);
   process_options.clean_enabled = !options.clean.no_clean;
-  PAPILIO_TRY(pipeline::ProcessResult result, pipeline::process(std::move(input), process_options));
-  print_warnings(result.notes);
-  out.processed = std::move(result.capture);
-  return out;
+  std::vector<std::string> warnings;
+  auto captures = pipeline::load_report_captures(options.input, raw, read, options.process, process_options, warnings);
+  print_warnings(warnings);
+  return captures;
 }
 
 }  // namespace papilio::cli

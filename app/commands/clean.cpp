@@ -22,6 +22,7 @@ struct CleanCommandArgs {
   std::optional<std::string> report_out;
   CleanArgs clean;
   InputOptions input_options;
+  io::NumberFormat numbers;
 };
 
 Status run_clean(const CleanCommandArgs& args) {
@@ -35,7 +36,7 @@ Status run_clean(const CleanCommandArgs& args) {
   const std::size_t n_warnings = capture.warnings.size();
   PAPILIO_TRY(const clean::CleanReport report, clean::clean_capture(capture, options));
   print_warnings({capture.warnings.begin() + std::ptrdiff_t(n_warnings), capture.warnings.end()});
-  PAPILIO_CHECK(io::write_capture(args.output, capture));
+  PAPILIO_CHECK(io::write_capture(args.output, capture, io::WriteOptions{std::nullopt, args.numbers}));
   const bool report_to_stdout = args.report_out && *args.report_out == "-";
   (report_to_stdout ? std::cerr : std::cout) << clean::format_report(report);
   if (args.report_out)
@@ -55,6 +56,7 @@ void add_clean(CLI::App& app, Action& action) {
       ->type_name("FILE");
   add_clean_options(sub, args->clean, false);
   add_input_options(sub, args->input_options);
+  add_number_options(sub, args->numbers);
   on_select(sub, action, [args] { return run_clean(*args); });
 }
 

@@ -2,14 +2,11 @@
 #include <iostream>
 #include <memory>
 
-#include <fmt/core.h>
-
-#include <papilio/clean/clean.hpp>
 #include <papilio/core/atomic_file.hpp>
 #include <papilio/core/json_text.hpp>
-#include <papilio/fill/mirror_check.hpp>
 #include <papilio/io/capture_io.hpp>
 #include <papilio/io/inspect.hpp>
+#include <papilio/pipeline/inspect.hpp>
 
 #include "command.hpp"
 #include "input_options.hpp"
@@ -22,45 +19,6 @@ struct InspectArgs {
   std::optional<std::string> json_out;
   InputOptions input_options;
 };
-
-// The mirror section: whether the left wing is an exact mirror of the right (only when the capture
-// has thorax and both wings; see fill/mirror_check.hpp).
-std::optional<fill::MirrorReport> mirror_of(const Capture& capture) {
-  auto report = fill::check_mirror(capture);
-  if (!report) return std::nullopt;
-  return *report;
-}
-
-// Every line of `lines` indented by two spaces.
-std::string indented(const std::string& lines) {
-  std::string text;
-  for (std::size_t at = 0; at < lines.size();) {
-    const std::size_t end = lines.find('\n', at);
-    text += "  " + lines.substr(at, end == std::string::npos ? std::string::npos : end - at + 1);
-    at = end == std::string::npos ? lines.size() : end + 1;
-  }
-  return text;
-}
-
-std::string mirror_text(const fill::MirrorReport& r) {
-  std::string text = "mirror (left wing = right wing reflected through the body plane, to 1e-6 mm):\n";
-  text += indented(fill::describe(r));
-  return text + (r.is_mirrored ? "  => mirrored flight" : "  => not a mirrored flight") +
-         fmt::format(" ({:.0f}% of frames)\n", 100.0 * r.mirrored_share());
-}
-
-// What the clean stage would change (it runs on a copy; the file is not touched).
-Expected<clean::CleanReport> clean_preview(const Capture& capture) {
-  Capture copy = capture;
-  return clean::clean_capture(copy);
-}
-
-std::string clean_text(const clean::CleanReport& report) {
-  std::string text = "clean (what `papilio process` would change first; --no-clean skips it):\n";
-  text += indented(clean::format_report(report, 10));
-  for (const std::string& w : report.warnings) text += "  warning: " + w + "\n";
-  return text;
-}
 
 // A table no format reads: its guessed layout on stdout (or in the JSON), the reading error after.
 Status print_guessed_layout(const InspectArgs& args, const io::TableLayout& layout, const Error& error) {
@@ -85,21 +43,16 @@ Status run_inspect(const InspectArgs& args) {
     return read.error();
   }
   const Capture capture = std::move(*read);
-  const io::CaptureSummary summary = io::summarize(capture);
-  const auto mirror = mirror_of(capture);
-  print_warnings(summary.warnings);
-  PAPILIO_TRY(const clean::CleanReport cleaned, clean_preview(capture));
-  const std::string text = io::to_text(summary) + (mirror ? mirror_text(*mirror) : "") + clean_text(cleaned);
+  PAPILIO_TRY(const pipeline::InspectReport report, pipeline::inspect(capture));
+  print_warnings(report.summary.warnings);
+  const std::string text = pipeline::inspect_text(report);
   if (!args.json_out) {
     std::cout << text;
     return {};
   }
   (*args.json_out == "-" ? std::cerr : std::cout) << text;
-  nlohmann::json json = io::to_json(summary);
-  json["mirror"] = mirror ? fill::mirror_to_json(*mirror) : nlohmann::json(nullptr);
-  json["clean"] = clean::report_json(cleaned, clean::CleanOptions{});
   // Marker names and metadata come from the file and need not be UTF-8: bad bytes become U+FFFD.
-  return write_file_atomic(*args.json_out, json_text(json, 2) + "\n");
+  return write_file_atomic(*args.json_out, json_text(pipeline::inspect_json(report), 2) + "\n");
 }
 
 }  // namespace

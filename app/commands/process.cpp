@@ -1,6 +1,7 @@
 // papilio process IN -o OUT: the paper's processing (Section 4.1-4.2): fill the gaps, smooth, write,
 // and print per marker what was missing, how it was filled and what is still missing.
 #include <chrono>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -37,22 +38,15 @@ struct ProcessArgs {
 
 // Defaults, then --params FILE, then the explicit flags.
 Expected<pipeline::ProcessOptions> process_options(const ProcessArgs& args) {
-  pipeline::ProcessOptions options;
-  if (args.params) {
-    PAPILIO_TRY(options, pipeline::load_params(*args.params));
-  }
-  if (args.method) options.fill.method = *args.method;
-  if (args.step_m) options.fill.step_m = *args.step_m;
-  if (args.max_gap_frames) options.fill.max_gap_frames = *args.max_gap_frames;
-  if (args.sg_window) options.smooth.window_frames = *args.sg_window;
-  if (args.sg_order) options.smooth.order = *args.sg_order;
-  options.smooth_enabled = !args.no_smooth;
-  options.fill_enabled = !args.no_fill;
-  options.fill.extrapolate = args.extrapolate;
-  options.clean = to_clean_options(args.clean);
-  if (args.clean.no_clean) options.clean_enabled = false;
-  PAPILIO_CHECK(options.validate());
-  return options;
+  pipeline::ProcessOverrides o{.method = args.method, .step_m = args.step_m, .max_gap_frames = args.max_gap_frames,
+                               .sg_window = args.sg_window, .sg_order = args.sg_order, .n_threads = std::nullopt,
+                               .smooth = !args.no_smooth, .extrapolate = args.extrapolate,
+                               .fill = args.no_fill ? std::optional<bool>(false) : std::nullopt,
+                               .clean = args.clean.no_clean ? std::optional<bool>(false) : std::nullopt,
+                               .clean_options = to_clean_options(args.clean)};
+  std::optional<std::filesystem::path> params;
+  if (args.params) params = *args.params;
+  return pipeline::resolve_process_options(params, o);
 }
 
 Status run_process(const ProcessArgs& args) {

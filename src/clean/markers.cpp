@@ -1,6 +1,9 @@
 #include "clean/markers.hpp"
 
 #include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
 
 namespace papilio::clean::detail {
 namespace {
@@ -59,6 +62,55 @@ RoleSet find_roles(const Capture& capture, const std::vector<std::string>& fragm
       roles.labelled.push_back(m);
   }
   return roles;
+}
+
+namespace {
+
+bool has_samples(const Capture& c, std::size_t m) {
+  for (std::size_t f = 0; f < c.n_frames(); ++f)
+    if (!c.is_missing(f, m)) return true;
+  return false;
+}
+
+// The median over frames of the thorax distance of every wing marker in the pairs (NaN if none).
+double median_wing_distance(const Capture& c, const RoleSet& roles) {
+  std::vector<double> d;
+  const std::size_t stride = c.n_frames() > 4096 ? c.n_frames() / 4096 : 1;
+  for (const MarkerPair& p : roles.right_left)
+    for (std::size_t f = 0; f < c.n_frames(); f += stride)
+      for (std::size_t w : {p.first, p.second}) {
+        const double distance = (c.position(f, w) - c.position(f, *roles.thorax)).norm();
+        if (std::isfinite(distance)) d.push_back(distance);
+      }
+  if (d.empty()) return k_nan;
+  std::nth_element(d.begin(), d.begin() + std::ptrdiff_t(d.size() / 2), d.end());
+  return d[d.size() / 2];
+}
+
+void drop_pairs_with(std::vector<MarkerPair>& pairs, std::size_t m) {
+  pairs.erase(std::remove_if(pairs.begin(), pairs.end(), [m](const MarkerPair& p) { return p.first == m || p.second == m; }),
+              pairs.end());
+}
+
+}  // namespace
+
+bool screen_roles(const Capture& capture, RoleSet& roles, std::vector<std::string>& warnings) {
+  for (std::size_t m : std::vector<std::size_t>(roles.labelled)) {
+    if (has_samples(capture, m)) continue;
+    warnings.push_back("'" + capture.marker(m).name + "' has no samples: the checks that need it are skipped");
+    drop_pairs_with(roles.right_left, m);
+    drop_pairs_with(roles.dorsal_ventral, m);
+    roles.labelled.erase(std::find(roles.labelled.begin(), roles.labelled.end(), m));
+    if (roles.thorax == m) roles.thorax.reset();
+  }
+  if (!roles.thorax || roles.right_left.empty()) return true;
+  const double d = median_wing_distance(capture, roles);
+  if (!(d < 1.0)) return true;
+  warnings.push_back(fmt::format("the wings sit on the thorax (median distance {:.3f} mm): the swap and fragment "
+                                 "checks cannot tell the markers apart and are skipped", d));
+  roles.right_left.clear();
+  roles.dorsal_ventral.clear();
+  return false;
 }
 
 std::size_t exchange_samples(Capture& capture, std::size_t frame, std::size_t a, std::size_t b) {

@@ -80,7 +80,9 @@ void score_window(const WingContext& c, const CrossCheckSpec& spec, std::size_t 
     if (!sums.kept) continue;
     std::array<Eigen::Vector3d, k_n_predictors> values;
     for (std::size_t k = 0; k < k_n_predictors; ++k) values[k] = p.value[k][i];
-    sums.kept->push_back({HiddenSample{at[i], window, {}}, values});
+    HiddenSample sample;
+    sample.frame = at[i], sample.window = window;
+    sums.kept->push_back({sample, values});
   }
 }
 

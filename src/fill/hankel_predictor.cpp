@@ -252,11 +252,11 @@ HankelReport apply_hankel_predictor(Capture& capture, const BodyPlanes& planes, 
     if (!(w > 0.0)) continue;
     const Eigen::Index b = block_of(ws, gaps[g].wing);
     for (std::size_t f = gaps[g].first; f <= gaps[g].last; ++f) {
-      const Eigen::Vector3d local = capture.position(f, gaps[g].wing);
+      const Eigen::Vector3d local_fill = capture.position(f, gaps[g].wing);
       const Eigen::Vector3d hankel = capture.position(f, ws.thorax) +
                                      series.heading[f] * fill.series.block(Eigen::Index(f), b, 1, 3).transpose();
-      if (!local.allFinite() || !hankel.allFinite()) continue;
-      capture.set_position(f, gaps[g].wing, (1.0 - w) * local + w * hankel, capture.fill(f, gaps[g].wing),
+      if (!local_fill.allFinite() || !hankel.allFinite()) continue;
+      capture.set_position(f, gaps[g].wing, (1.0 - w) * local_fill + w * hankel, capture.fill(f, gaps[g].wing),
                            capture.error_mm(f, gaps[g].wing));
     }
   }

@@ -121,7 +121,7 @@ Status process_file(const BatchOptions& options, BatchFileResult& file) {
   PAPILIO_TRY(const auto flight, analyze::analyze_flight(processed.capture, file.input.string(), options.analyze));
   file.columns = analyze::table_columns(flight.metrics);
   file.flight = analyze::flight_json(flight.metrics);
-  PAPILIO_CHECK(io::write_capture(outputs[0], processed.capture, io::WriteOptions{"csv"}));
+  PAPILIO_CHECK(io::write_capture(outputs[0], processed.capture, io::WriteOptions{"csv", {}}));
   nlohmann::ordered_json record = {{"input", file.input.string()}, {"format", file.format}, {"flight", file.flight},
                                    {"columns", columns_json(file.columns)},
                                    {"process", summary_json(processed, options.process)}};

@@ -80,7 +80,7 @@ Expected<DemoResult> run_demo(const DemoOptions& options) {
   result.n_frames = flight.observed.n_frames();
   result.missing_frame_fraction = missing_frame_fraction(flight.observed);
   PAPILIO_CHECK(io::write_capture(result.input_path, flight.observed));
-  PAPILIO_CHECK(io::write_capture(result.truth_path, flight.truth));
+  PAPILIO_CHECK(io::write_capture(result.truth_path, flight.truth, io::WriteOptions{std::nullopt, io::k_exact_numbers}));
 
   PAPILIO_TRY(result.processed, process(flight.observed, options.process));
   PAPILIO_CHECK(io::write_capture(result.output_path, result.processed.capture));

@@ -6,6 +6,7 @@
 
 #include <fmt/core.h>
 
+#include <papilio/core/parallel.hpp>
 #include <papilio/fill/merge_wings.hpp>
 #include <papilio/fill/registry.hpp>
 #include <papilio/io/roles.hpp>
@@ -95,6 +96,7 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
 
 Expected<ProcessResult> process(Capture input, const ProcessOptions& options) {
   PAPILIO_CHECK(options.validate());
+  const ThreadLimit limit(options.n_threads);
   const auto clean_start = std::chrono::steady_clock::now();
   std::optional<clean::CleanReport> cleaned;
   if (options.clean_enabled) {
