@@ -54,7 +54,9 @@ TEST(SharedFlightFill, FlapSplineBeatsTheSplineWhereBothWingsAreMissing) {
 }
 
 // About 68% of the true errors below the estimate, within each third of the estimates too, and the
-// estimate ranks the errors.
+// estimate ranks the errors. The bounds pin today's figures (seeds 1-100 under bench-fill: coverage
+// 0.74-0.78, thirds 0.70-0.80, Spearman 0.50-0.57), wider than issue 17's target of 0.60-0.76,
+// which the largest third and the mirrored flights do not meet yet.
 TEST(SharedFlightFill, TheEstimatedErrorCoversAbout68PercentOfTrueErrors) {
   const std::vector<Capture> flights = shared_flights();
   const test::GapScore s = pooled(flights, GapKind::random30, [](Capture& c) { return model_fill(c, FillOptions{}).has_value(); });
