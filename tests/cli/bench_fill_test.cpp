@@ -77,6 +77,22 @@ TEST(CliBenchFill, ReportsTheFieldsFigures) {
   EXPECT_TRUE(j["flights"][0]["period_frames"].is_number());
 }
 
+// Filled runs join the measured samples without a jump: the second difference across each edge
+// is no larger than the truth's there (pinned: papilio 0.91 mm mean and 3.8 mm max against the
+// truth's 1.30 and 24.5 on these flights; the paper's method, smoothed after the fill, 2.36 mean).
+TEST(CliBenchFill, FilledRunsJoinTheirEdgesWithoutAJump) {
+  const CliResult r = run_papilio({"bench-fill", flight("flight02.txt"), flight("flight03.txt"), flight("flight08.txt"),
+                                   flight("flight09.txt"), "--seeds", "3", "--methods", "papilio,paper", "--json", "-"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  const auto& ours = j["methods"]["papilio"]["figures"]["edges"];
+  const auto& paper = j["methods"]["paper"]["figures"]["edges"];
+  ASSERT_GT(ours["n"].get<int>(), 20);
+  EXPECT_LT(ours["mean_mm"].get<double>(), ours["truth_mean_mm"].get<double>());
+  EXPECT_LT(ours["max_mm"].get<double>(), 0.5 * ours["truth_max_mm"].get<double>());
+  EXPECT_GT(paper["mean_mm"].get<double>(), paper["truth_mean_mm"].get<double>());  // the check can fail
+}
+
 TEST(CliBenchFill, BothWingsLongIsAProtocol) {
   const CliResult r = run_papilio({"bench-fill", flight("flight11.txt"), "--protocol", "both-wings-long", "--seeds",
                                    "1", "--methods", "spline", "--json", "-"});
