@@ -42,7 +42,7 @@ void seed_from(const fs::path& out, const fs::path& file) {
     put(out / "process", stem + "." + ext, *bytes);
   for (const io::FormatEntry& writer : io::format_table()) {
     if (&writer == *format || writer.format == nullptr) continue;
-    if (auto text = writer.format(*capture)) put(out / std::string(writer.name), stem + "." + std::string(writer.extension), *text);
+    if (auto text = writer.format(*capture, io::NumberFormat{})) put(out / std::string(writer.name), stem + "." + std::string(writer.extension), *text);
   }
 }
 
