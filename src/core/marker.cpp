@@ -3,6 +3,8 @@
 #include <array>
 #include <utility>
 
+#include <papilio/core/name_table.hpp>
+
 namespace papilio {
 namespace {
 
@@ -30,20 +32,6 @@ constexpr std::array<std::pair<FillMethod, std::string_view>, k_fill_method_coun
     {FillMethod::model, "model"},
     {FillMethod::solved, "solved"},
 }};
-
-template <class Table, class Key>
-std::string_view name_of(const Table& table, Key key) {
-  for (const auto& [k, name] : table)
-    if (k == key) return name;
-  return "unknown";
-}
-
-template <class Table>
-auto key_of(const Table& table, std::string_view name) -> std::optional<decltype(table[0].first)> {
-  for (const auto& [k, n] : table)
-    if (n == name) return k;
-  return std::nullopt;
-}
 
 }  // namespace
 

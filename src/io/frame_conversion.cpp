@@ -3,6 +3,8 @@
 #include <array>
 #include <utility>
 
+#include <papilio/core/name_table.hpp>
+
 #include "io/detail/text_scan.hpp"
 
 namespace papilio::io {
@@ -42,16 +44,10 @@ const UnitName* find_unit(std::string_view unit) {
 std::optional<UpAxis> up_axis_from_string(std::string_view text) {
   std::string name = detail::lower(detail::trim(text));
   if (name.size() == 1) name.insert(0, "+");
-  for (const auto& [axis, axis_name] : k_axis_names)
-    if (axis_name == name) return axis;
-  return std::nullopt;
+  return key_of(k_axis_names, name);
 }
 
-std::string_view to_string(UpAxis axis) {
-  for (const auto& [a, name] : k_axis_names)
-    if (a == axis) return name;
-  return "+z";
-}
+std::string_view to_string(UpAxis axis) { return name_of(k_axis_names, axis, "+z"); }
 
 Eigen::Vector3d to_z_up(UpAxis up, const Eigen::Vector3d& p) {
   switch (up) {

@@ -8,6 +8,8 @@
 #include <string>
 #include <utility>
 
+#include <papilio/core/name_table.hpp>
+
 namespace papilio::tune {
 namespace {
 
@@ -95,19 +97,14 @@ double elevation_rad(const Eigen::Vector3d& from, const Eigen::Vector3d& to) {
 
 }  // namespace
 
-std::string_view to_string(Protocol protocol) {
-  for (const auto& [p, name] : k_protocol_names)
-    if (p == protocol) return name;
-  return "unknown";
-}
+std::string_view to_string(Protocol protocol) { return name_of(k_protocol_names, protocol); }
 
-std::optional<Protocol> protocol_from_string(std::string_view name) {
-  for (const auto& [p, n] : k_protocol_names)
-    if (n == name) return p;
-  return std::nullopt;
-}
+std::optional<Protocol> protocol_from_string(std::string_view name) { return key_of(k_protocol_names, name); }
 
-std::string_view protocol_names() { return "random30, random60, phase, both-wings, both-wings-long"; }
+std::string_view protocol_names() {
+  static const std::string names = joined_names(k_protocol_names);
+  return names;
+}
 
 Status GapOptions::validate() const {
   if (margin_frames > 1000) return usage_error("gap margin of " + std::to_string(margin_frames) + " frames is too large");
