@@ -31,6 +31,7 @@ struct ProcessArgs {
   bool no_fill = false;
   bool timings = false;
   bool extrapolate = false;
+  bool no_hankel = false;
   CleanArgs clean;
   InputOptions input_options;
   io::NumberFormat numbers;
@@ -43,7 +44,8 @@ Expected<pipeline::ProcessOptions> process_options(const ProcessArgs& args) {
                                .smooth = !args.no_smooth, .extrapolate = args.extrapolate,
                                .fill = args.no_fill ? std::optional<bool>(false) : std::nullopt,
                                .clean = args.clean.no_clean ? std::optional<bool>(false) : std::nullopt,
-                               .clean_options = to_clean_options(args.clean)};
+                               .clean_options = to_clean_options(args.clean),
+                               .hankel = args.no_hankel ? std::optional<bool>(false) : std::nullopt};
   std::optional<std::filesystem::path> params;
   if (args.params) params = *args.params;
   return pipeline::resolve_process_options(params, o);
@@ -99,6 +101,8 @@ void add_process(CLI::App& app, Action& action) {
                 "fill nothing (with --no-smooth --no-clean: read and write only, the I/O floor of bench/compare.sh)");
   sub->add_flag("--timings", args->timings, "print the stage times (read, fill, smooth, write; s) as JSON on stderr");
   sub->add_flag("--extrapolate", args->extrapolate, "also fill before the first / after the last known frame");
+  sub->add_flag("--no-hankel", args->no_hankel,
+                "method papilio: leave out the periodic low-rank predictor (most of the fill's time up to 50k frames)");
   sub->add_option("--params", args->params,
                   "JSON {\"method\", \"step_m\", \"max_gap_frames\", \"sg_window\", \"sg_order\"}; flags override it")
       ->type_name("FILE");

@@ -43,11 +43,11 @@ void bind_process(py::module_& m) {
       [](const Capture& capture, std::optional<std::string> method, std::optional<std::size_t> step_m,
          std::optional<std::size_t> sg_window, std::optional<std::size_t> sg_order,
          std::optional<std::size_t> max_gap_frames, py::object clean, bool smooth, bool extrapolate,
-         std::optional<std::filesystem::path> params, std::size_t threads) {
+         std::optional<std::filesystem::path> params, std::size_t threads, std::optional<bool> hankel) {
         pipeline::ProcessOverrides overrides{.method = method, .step_m = step_m, .max_gap_frames = max_gap_frames,
                                              .sg_window = sg_window, .sg_order = sg_order, .n_threads = threads,
                                              .smooth = smooth, .extrapolate = extrapolate, .clean = std::nullopt,
-                                             .clean_options = std::nullopt};
+                                             .clean_options = std::nullopt, .hankel = hankel};
         if (py::isinstance<py::dict>(clean)) {
           overrides.clean_options = clean_options(clean.cast<py::dict>(), "process");
         } else if (!clean.is_none()) {
@@ -59,9 +59,9 @@ void bind_process(py::module_& m) {
       py::arg("capture"), py::kw_only(), py::arg("method") = py::none(), py::arg("step_m") = py::none(),
       py::arg("sg_window") = py::none(), py::arg("sg_order") = py::none(), py::arg("max_gap_frames") = py::none(),
       py::arg("clean") = py::none(), py::arg("smooth") = defaults.smooth_enabled, py::arg("extrapolate") = defaults.fill.extrapolate,
-      py::arg("params") = py::none(), py::arg("threads") = defaults.n_threads,
+      py::arg("params") = py::none(), py::arg("threads") = defaults.n_threads, py::arg("hankel") = py::none(),
       ("process(capture, *, method=None, step_m=None, sg_window=None, sg_order=None, max_gap_frames=None, "
-       "clean=None, smooth=True, extrapolate=False, params=None, threads=0) -> ProcessResult\n\n"
+       "clean=None, smooth=True, extrapolate=False, params=None, threads=0, hankel=None) -> ProcessResult\n\n"
        "Cleans, fills the gaps and smooths, as `papilio process` (the input capture is not changed). None keeps "
        "the default, or the value in the params file (the --params JSON of `papilio tune --params-out`):\n"
        "    clean: True / False runs or skips the clean stage (--no-clean; default on), a dict runs it with "
@@ -72,6 +72,7 @@ void bind_process(py::module_& m) {
        std::to_string(defaults.smooth.window_frames) + ", " + std::to_string(defaults.smooth.order) + ")\n"
        "    max_gap_frames: leave longer gaps missing (0 = fill all)\n"
        "    smooth: False skips the smoothing (--no-smooth); extrapolate: also fill the ends (--extrapolate)\n"
+       "    hankel: False leaves out the periodic low-rank predictor of method papilio (--no-hankel; faster; default on)\n"
        "    threads: worker threads of the fill and smoothing (0 = every core; 1 when running captures in "
        "parallel threads yourself: the GIL is released during the call)\n"
        "Raises papilio.UsageError for bad options, papilio.DataError for a capture that cannot be processed.")

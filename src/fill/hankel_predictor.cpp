@@ -26,6 +26,11 @@ constexpr std::size_t k_solver_steps = 5;
 constexpr std::size_t k_max_frames = 50000;
 // Captures up to this many frames embed every window (column stride 1).
 constexpr std::size_t k_full_hankel_frames = 1000;
+// Below this fraction of the wings' entries measured the completion is left out: a low-rank
+// completion of a mostly unknown trajectory matrix is not determined by the data (it returns its
+// start, the local fill), and its cost grows with the unknowns (a 203-frame capture with one wing
+// 1% measured took 64 s under the fuzzing build).
+constexpr double k_min_measured_fraction = 0.5;
 // A gap with fewer hidden samples than this keeps the local fill.
 constexpr std::size_t k_min_samples = 5;
 // The Hankel prediction is not the default: its rms counts as rms (1 + rel) + abs (gap_select.cpp).
@@ -205,6 +210,12 @@ HankelReport apply_hankel_predictor(Capture& capture, const BodyPlanes& planes, 
     return report;
   }
   const BodySeries series = body_series(capture, planes, ws);
+  const double measured = double(series.known.count()) / double(series.known.size());
+  if (measured < k_min_measured_fraction) {
+    report.notes.push_back(fmt::format("only {:.0f}% of the wings' samples are measured (below {:.0f}%): the Hankel "
+                                       "predictor was not used", 100.0 * measured, 100.0 * k_min_measured_fraction));
+    return report;
+  }
   std::array<std::vector<RoundSample>, k_n_windows> rounds;
   for (std::size_t w = 0; w < k_n_windows; ++w) rounds[w] = round_samples(capture, ws, series, gaps, std::uint8_t(w));
   // The candidates are compared on the first two rounds (the windows one gap length plus three

@@ -344,7 +344,7 @@ Expected<FillReport> model_fill(Capture& capture, const FillOptions& options, co
   else
     capture.metadata["fill.period_frames"] = fmt::format("{:.2f}", period);
   // Both wings' one-wing frames are mirrored from the other's measured samples only.
-  const bool hankel = config.hankel && !config.only;
+  const bool hankel = options.hankel && !config.only;
   const RunPlan plan = plan_runs(capture, ws, hankel && hankel_applicable(capture.n_frames(), period));
   std::vector<GapRecord> records;
   fill_one_wing(capture, planes, ws.thorax, ws.left, ws.right, period, config, plan, records);

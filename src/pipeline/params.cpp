@@ -8,7 +8,7 @@
 namespace papilio::pipeline {
 namespace {
 
-constexpr std::string_view k_known_keys = "method, step_m, max_gap_frames, sg_window, sg_order, clean";
+constexpr std::string_view k_known_keys = "method, step_m, max_gap_frames, sg_window, sg_order, clean, hankel";
 
 Expected<std::size_t> read_count(const nlohmann::json& value, const std::string& source, const std::string& key) {
   if (!value.is_number_integer() || value.get<long long>() < 0)
@@ -29,9 +29,10 @@ Status apply_key(ProcessOptions& options, const std::string& key, const nlohmann
     PAPILIO_TRY(options.smooth.window_frames, read_count(value, source, key));
   } else if (key == "sg_order") {
     PAPILIO_TRY(options.smooth.order, read_count(value, source, key));
-  } else if (key == "clean") {
-    if (!value.is_boolean()) return bad_data(fmt::format("{}: 'clean' must be true or false (got {})", source, value.dump()));
-    options.clean_enabled = value.get<bool>();
+  } else if (key == "clean" || key == "hankel") {
+    if (!value.is_boolean())
+      return bad_data(fmt::format("{}: '{}' must be true or false (got {})", source, key, value.dump()));
+    (key == "clean" ? options.clean_enabled : options.fill.hankel) = value.get<bool>();
   } else {
     return bad_data(fmt::format("{}: unknown key '{}' (known: {})", source, key, k_known_keys));
   }
@@ -83,6 +84,7 @@ Expected<ProcessOptions> resolve_process_options(const std::optional<std::filesy
   if (o.smooth) options.smooth_enabled = *o.smooth;
   if (o.fill) options.fill_enabled = *o.fill;
   if (o.extrapolate) options.fill.extrapolate = *o.extrapolate;
+  if (o.hankel) options.fill.hankel = *o.hankel;
   if (o.clean) options.clean_enabled = *o.clean;
   if (o.clean_options) options.clean = *o.clean_options;
   PAPILIO_CHECK(options.validate());

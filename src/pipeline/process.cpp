@@ -19,6 +19,7 @@ void record_parameters(Capture& capture, const ProcessOptions& options) {
   capture.metadata["step_m"] = std::to_string(options.fill.step_m);
   capture.metadata["max_gap_frames"] = std::to_string(options.fill.max_gap_frames);
   capture.metadata["extrapolate"] = options.fill.extrapolate ? "true" : "false";
+  if (!options.fill.hankel) capture.metadata["hankel"] = "false";
   capture.metadata["smooth"] = options.smooth_enabled ? "savgol" : "none";
   capture.metadata["sg_window"] = std::to_string(options.smooth.window_frames);
   capture.metadata["sg_order"] = std::to_string(options.smooth.order);
@@ -187,6 +188,7 @@ nlohmann::json summary_json(const ProcessResult& result, const ProcessOptions& o
                                      {"step_m", options.fill.step_m},
                                      {"max_gap_frames", options.fill.max_gap_frames},
                                      {"extrapolate", options.fill.extrapolate},
+                                     {"hankel", options.fill.hankel},
                                      {"smooth", options.smooth_enabled},
                                      {"sg_window", options.smooth.window_frames},
                                      {"sg_order", options.smooth.order}};

@@ -64,6 +64,40 @@ TEST(CliProcess, ExtrapolateFillsTheEndGaps) {
   EXPECT_EQ(json["markers"][2]["still_missing"], 0);
 }
 
+// A 0.8 s synthetic capture (four wingbeats) is long enough for the Hankel predictor: --no-hankel
+// changes the filled samples only (unsmoothed, the measured ones are equal) and says so in the summary.
+TEST(CliProcess, NoHankelLeavesOutThePeriodicPredictor) {
+  TempDir dir;
+  const std::string in = (dir / "flight.tsv").string();
+  ASSERT_EQ(run_papilio({"synth", "-o", in, "--duration-s", "0.8"}).exit_code, 0);
+  const CliResult with = run_papilio({"process", in, "-o", (dir / "with.csv").string(), "--exact", "--no-smooth", "--json", "-"});
+  const CliResult without =
+      run_papilio({"process", in, "-o", (dir / "without.csv").string(), "--exact", "--no-smooth", "--no-hankel", "--json", "-"});
+  ASSERT_EQ(with.exit_code, 0) << with.err;
+  ASSERT_EQ(without.exit_code, 0) << without.err;
+  EXPECT_EQ(nlohmann::json::parse(with.out)["parameters"]["hankel"], true);
+  EXPECT_EQ(nlohmann::json::parse(without.out)["parameters"]["hankel"], false);
+  const auto read_a = io::read_capture(dir / "with.csv"), read_b = io::read_capture(dir / "without.csv");
+  ASSERT_TRUE(read_a && read_b);
+  const Capture &a = *read_a, &b = *read_b;
+  ASSERT_EQ(a.n_frames(), b.n_frames());
+  std::size_t filled_differ = 0;
+  for (std::size_t f = 0; f < a.n_frames(); ++f)
+    for (std::size_t m = 0; m < a.n_markers(); ++m) {
+      if (a.fill(f, m) == FillMethod::measured) {
+        EXPECT_EQ(a.position(f, m), b.position(f, m)) << f;
+      } else if ((a.position(f, m) - b.position(f, m)).norm() > 1e-6) {
+        ++filled_differ;
+      }
+    }
+  EXPECT_GT(filled_differ, 0u);
+  write_text(dir / "p.json", R"({"hankel": false})");
+  const CliResult from_params =
+      run_papilio({"process", in, "-o", (dir / "params.csv").string(), "--params", (dir / "p.json").string(), "--json", "-"});
+  ASSERT_EQ(from_params.exit_code, 0) << from_params.err;
+  EXPECT_EQ(nlohmann::json::parse(from_params.out)["parameters"]["hankel"], false);
+}
+
 TEST(CliProcess, ParamsFileIsReadAndFlagsOverrideIt) {
   TempDir dir;
   const std::string in = write_gappy_flight(dir);

@@ -97,7 +97,17 @@ inline Outcome fuzz_layout(std::string_view bytes) {
   return Outcome::accepted;
 }
 
-// `papilio process` with default options on whatever a reader accepts: the reader chosen by
+// The defaults less the Hankel predictor: its completion runs ~400x slower under this build
+// (clang -O1, ASan + UBSan, coverage; a 400-frame capture takes 150 s against 0.4 s in Release),
+// past the 10 s a fuzzed input may take. Its inputs are finite matrices built by the fill, not
+// the bytes read; tests/unit/fill/hankel_*_test.cpp run it under the sanitized suite.
+inline const pipeline::ProcessOptions k_fuzz_process_options = [] {
+  pipeline::ProcessOptions options;
+  options.fill.hankel = false;
+  return options;
+}();
+
+// `papilio process` with default options (less the Hankel predictor) on whatever a reader accepts: the reader chosen by
 // content as read_capture does for an unknown extension (txt when no sniffer matches), roles
 // assigned and guessed, then fill + smooth in memory (nothing is written). Inputs beyond the
 // bounds above count as rejected. Errors of process() itself need not name the source (the CLI
@@ -112,10 +122,10 @@ inline Outcome fuzz_process(std::string_view bytes) {
   if (capture->n_frames() > k_process_max_frames || capture->n_markers() > k_process_max_markers)
     return Outcome::rejected;
   if (!io::assign_roles(*capture, io::MarkerMap{}, true)) return Outcome::rejected;
-  auto result = pipeline::process(std::move(*capture), pipeline::ProcessOptions{});
+  auto result = pipeline::process(std::move(*capture), k_fuzz_process_options);
   if (!result) return Outcome::rejected;
   (void)pipeline::format_summary(*result);
-  const auto json = pipeline::summary_json(*result, pipeline::ProcessOptions{});
+  const auto json = pipeline::summary_json(*result, k_fuzz_process_options);
   (void)json.dump(2, ' ', false, nlohmann::json::error_handler_t::replace);
   return Outcome::accepted;
 }

@@ -19,6 +19,7 @@ def gappy(cli, tmp_path_factory):
     [],
     ["--method", "paper"],
     ["--method", "spline", "--no-smooth"],
+    ["--no-hankel"],
     ["--method", "paper", "--step-m", "6", "--sg-window", "11", "--sg-order", "5", "--extrapolate"],
 ])
 def test_process_gives_the_clis_positions_record_and_summary(cli, gappy, tmp_path, options):
@@ -31,6 +32,8 @@ def test_process_gives_the_clis_positions_record_and_summary(cli, gappy, tmp_pat
             keywords["smooth"] = False
         elif flag == "--extrapolate":
             keywords["extrapolate"] = True
+        elif flag == "--no-hankel":
+            keywords["hankel"] = False
         else:
             keywords[flag[2:].replace("-", "_")] = next(flags) if flag == "--method" else int(next(flags))
     result = papilio.process(papilio.read(gappy), **keywords)

@@ -12,8 +12,9 @@
 //     + 1 mm (as every non-default predictor's) is below the local ensemble's;
 //   - then each gap takes the Hankel prediction with the weight its own windows give it against the
 //     local ensemble (rms^-4, the same penalty).
-// A capture shorter than two windows of one wingbeat, longer than 50,000 frames (the cost), or
-// without a wingbeat period is left as it is, with a note. Measured samples are never changed.
+// A capture shorter than two windows of one wingbeat, longer than 50,000 frames (the cost),
+// without a wingbeat period, or with less than half of its wings' samples measured (both wings
+// and the thorax, over every frame) is left as it is, with a note. Measured samples are never changed.
 #include <cstddef>
 #include <string>
 #include <vector>
@@ -35,7 +36,8 @@ struct GapRecord {
   GapCalibration calibration;
 };
 
-// Whether apply_hankel_predictor would run on a capture of `n_frames` with this wingbeat period.
+// Whether apply_hankel_predictor can run on a capture of `n_frames` with this wingbeat period (the
+// measured fraction is checked when it runs).
 bool hankel_applicable(std::size_t n_frames, double period_frames);
 
 struct HankelReport {

@@ -36,7 +36,7 @@ double flap_period_frames(const Capture& capture, const WingSet& wings);
 // Which predictors the one-wing fill uses (ablations for tests and bench/fill_eval.cpp).
 struct ModelFillConfig {
   std::optional<WingPredictor> only;  // this predictor alone; nullopt = all, weighted per gap by the cross-check
-  bool hankel = true;                 // blend in the Hankel predictor (hankel_predictor.hpp); not with `only`
+                                      // (and the Hankel predictor, when FillOptions::hankel, not with `only`)
 };
 
 // The `papilio` method. Order: thorax by spline; one-wing frames (FillMethod::model) by the

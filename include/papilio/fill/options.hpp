@@ -14,6 +14,9 @@ struct FillOptions {
   double plane_height_mm = 10.0;  // h of Eq. 1: r_o = r_t + h * up, > 0
   std::size_t max_gap_frames = 0;  // gaps longer than this stay missing, 0 = fill all (CLI --max-gap-frames)
   bool extrapolate = false;       // fill before the first / after the last measured frame (CLI --extrapolate)
+  bool hankel = true;             // method papilio: blend in the periodic low-rank predictor
+                                  // (hankel_predictor.hpp), most of the fill's time on a capture
+                                  // of up to 50k frames (CLI --no-hankel clears it)
   // Fails (usage) naming the CLI option: unknown method (listing the known ones), m = 0, h <= 0.
   Status validate() const;
 };

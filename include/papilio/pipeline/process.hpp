@@ -50,6 +50,7 @@ struct ProcessOverrides {
   std::optional<bool> fill;                          // the fill on or off (--no-fill)
   std::optional<bool> clean;                         // the clean stage on or off
   std::optional<clean::CleanOptions> clean_options;  // its options
+  std::optional<bool> hankel;                        // the Hankel predictor on or off (--no-hankel)
 };
 
 // The defaults, then the params file (load_params) when given, then `overrides`; validated.

@@ -1,6 +1,7 @@
 // The Hankel predictor inside papilio's fill (fill/hankel_predictor.hpp): it completes a flight
 // whose wings are sums of harmonics, one-wing and both-wing gaps alike; it stays out where the
-// local predictors are better; it falls back, with a note, on a capture shorter than two wingbeats.
+// local predictors are better; it falls back, with a note, on a capture shorter than two wingbeats
+// or with less than half of its wings' samples measured.
 #include <papilio/fill/hankel_predictor.hpp>
 
 #include <cmath>
@@ -55,9 +56,9 @@ double mean_gap_error_mm(const Capture& filled, const Capture& truth, const Capt
 TEST(HankelPredictor, CompletesAHarmonicFlightIncludingBothWingFrames) {
   const Capture truth = harmonic_flight(400), gapped = with_gaps(truth);
   Capture local = gapped, blended = gapped;
-  ModelFillConfig no_hankel;
+  FillOptions no_hankel;
   no_hankel.hankel = false;
-  ASSERT_TRUE(model_fill(local, FillOptions{}, no_hankel));
+  ASSERT_TRUE(model_fill(local, no_hankel));
   ASSERT_TRUE(model_fill(blended, FillOptions{}));
   ASSERT_TRUE(blended.metadata.count("fill.hankel")) << "the Hankel predictor was not used";
   const double e_local = mean_gap_error_mm(local, truth, gapped), e_blended = mean_gap_error_mm(blended, truth, gapped);
@@ -77,18 +78,29 @@ TEST(HankelPredictor, StaysOutWhereTheMirrorIsExact) {
   EXPECT_LT(test::mean_error_mm(c, truth, 2, gapped), 0.05);
 }
 
-TEST(HankelPredictor, ACaptureShorterThanTwoWingbeatsFallsBackWithANote) {
-  const Capture truth = harmonic_flight(90);  // 1.8 wingbeats
-  Capture c = truth;
-  test::cut(c, 2, 30, 20);
-  const Capture gapped = c;
+// Fills `c` and expects the fill to note `note`, not to use the Hankel predictor, and the local
+// predictors to fill the left wing's frames [first, last).
+void expect_fallback(Capture c, const std::string& note, std::size_t first, std::size_t last) {
   const auto report = model_fill(c, FillOptions{});
   ASSERT_TRUE(report);
   bool noted = false;
-  for (const std::string& note : report->notes) noted = noted || note.find("shorter than two wingbeats") != std::string::npos;
-  EXPECT_TRUE(noted);
+  for (const std::string& n : report->notes) noted = noted || n.find(note) != std::string::npos;
+  EXPECT_TRUE(noted) << note;
   EXPECT_FALSE(c.metadata.count("fill.hankel"));
-  for (std::size_t f = 30; f < 50; ++f) EXPECT_FALSE(c.is_missing(f, 2)) << f;  // the local predictors filled it
+  for (std::size_t f = first; f < last; ++f) EXPECT_FALSE(c.is_missing(f, 2)) << f;
+}
+
+TEST(HankelPredictor, ACaptureShorterThanTwoWingbeatsFallsBackWithANote) {
+  Capture c = harmonic_flight(90);  // 1.8 wingbeats
+  test::cut(c, 2, 30, 20);
+  expect_fallback(c, "shorter than two wingbeats", 30, 50);
+}
+
+TEST(HankelPredictor, AMostlyUnmeasuredCaptureFallsBackWithANote) {
+  Capture c = harmonic_flight(400);
+  test::cut(c, 1, 0, 380);    // the right wing 5% measured
+  test::cut(c, 2, 100, 120);  // the left wing 70%: 37.5% of the wings' samples in all
+  expect_fallback(c, "only 38% of the wings' samples", 100, 220);
 }
 
 TEST(HankelPredictor, AppliesToCapturesOfTwoWingbeatsUpToFiftyThousandFrames) {

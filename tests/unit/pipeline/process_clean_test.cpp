@@ -68,5 +68,14 @@ TEST(ProcessClean, ParamsCanTurnItOff) {
   EXPECT_FALSE(parse_params(R"({"clean": 1})", "p.json"));
 }
 
+TEST(ProcessParams, HankelIsABoolean) {
+  auto options = parse_params(R"({"hankel": false})", "p.json");
+  ASSERT_TRUE(options) << options.error().message;
+  EXPECT_FALSE(options->fill.hankel);
+  const auto bad = parse_params(R"({"hankel": "no"})", "p.json");
+  ASSERT_FALSE(bad);
+  EXPECT_EQ(bad.error().message, R"(p.json: 'hankel' must be true or false (got "no"))");
+}
+
 }  // namespace
 }  // namespace papilio::pipeline
