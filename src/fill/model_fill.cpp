@@ -118,6 +118,13 @@ constexpr std::size_t k_calibration_runs = 4000;
 // cross-check then costs half, and its many gaps still give the error model plenty of samples
 // (docs/performance.md).
 constexpr std::size_t k_many_runs = 1000;
+// A both-wing gap of at least this many wingbeats also weighs the neighbouring wingbeats
+// (template_beat) in its cross-check: across half a stroke or more the spline cannot follow the
+// flap, a neighbouring beat can. Measured on the shared flights, seeds 1-20 and 41-60: both-wings-long
+// 0.91 / 0.89 -> 0.81 / 0.79 x the spline; on shorter gaps it was the cross-check's mistake
+// (template in every gap: both-wings 0.85 / 0.82 -> 0.89 / 0.85; from 0.4 wingbeats 0.88 / 0.84).
+// It costs flight 3 (13.5 Hz, 2.5 wingbeats): 0.87-0.97 -> 0.94-1.07 x the spline over seeds 1-100.
+constexpr double k_template_min_beats = 0.6;
 
 RunPlan plan_runs(const Capture& c, const WingSet& ws, bool keep_hidden) {
   std::size_t runs = 0;  // runs of missing wing samples
@@ -178,8 +185,9 @@ std::vector<ResidualEstimate> thorax_residual_run(const Capture& c, std::size_t 
 }
 
 // Frames where `wing` and `other` are both missing (the thorax present): the predictors that read
-// the wing alone (spline, flap spline, neighbouring wingbeats), weighted per gap by the cross-check
-// (windows of the wing hidden beside the gap), the spline the default. FillMethod::model, with the
+// the wing alone (spline, flap spline; the neighbouring wingbeats too in a gap of at least
+// k_template_min_beats), weighted per gap by the cross-check (windows of the wing hidden beside
+// the gap), the flap spline the default. FillMethod::model, with the
 // error estimate of thorax + residual.
 void fill_both_missing(Capture& c, const BodyPlanes& planes, std::size_t thorax, std::size_t wing, std::size_t other,
                        double period, const ModelFillConfig& config, const RunPlan& plan, std::vector<GapRecord>& records) {
@@ -191,9 +199,12 @@ void fill_both_missing(Capture& c, const BodyPlanes& planes, std::size_t thorax,
   std::vector<std::size_t> wanted;
   for (std::size_t f = first; f < last; ++f)
     if (c.is_missing(f, wing) && !measured(c, f, other) && !c.is_missing(f, thorax)) wanted.push_back(f);
-  const CrossCheckSpec spec{k_own_wing_predictors, WingPredictor::flap_spline, false, plan.n_windows};
-  const ModelFillConfig own = config.only && contains(k_own_wing_predictors, *config.only) ? config : ModelFillConfig{};
   fill_runs(c, ctx, wanted, plan, records, [&](std::span<const std::size_t> frames, std::vector<HiddenSample>* hidden) {
+    PredictorSet set = k_own_wing_predictors;
+    if (std::isfinite(period) && double(frames.back() - frames.front() + 1) >= k_template_min_beats * period)
+      set |= predictor_bit(WingPredictor::template_beat);
+    const CrossCheckSpec spec{set, WingPredictor::flap_spline, false, plan.n_windows};
+    const ModelFillConfig own = config.only && contains(set, *config.only) ? config : ModelFillConfig{};
     const std::vector<Eigen::Vector3d> positions = predict_run(ctx, frames, spec, own, nullptr, hidden);
     std::vector<ResidualEstimate> est = thorax_residual_run(c, thorax, wing, frames, period);
     std::vector<FilledSample> out(frames.size());

@@ -96,7 +96,7 @@ TEST(ModelFill, ExactOnAMirroredFlightWithAOneWingGap) {
 // Pinned margins: papilio's error is at most this fraction of the better of paper and spline, on
 // every protocol (measured, mild / strong: random30 0.19 / 0.32, random60 0.22 / 0.40, phase
 // 1.04 / 1.20 -- the spline is better there, docs/algorithms.md --, both-wings 0.44 / 0.68,
-// both-wings-long 0.33 / 0.65).
+// both-wings-long 0.23 / 0.54; 0.33 / 0.65 before its long gaps weighed the neighbouring wingbeats).
 struct MarginCase {
   const char* asymmetry;
   GapKind kind;
@@ -124,8 +124,8 @@ INSTANTIATE_TEST_SUITE_P(Protocols, ModelFillMargin,
                                            MarginCase{"strong", GapKind::phase, 1.30},
                                            MarginCase{"mild", GapKind::both_wings, 0.50},
                                            MarginCase{"strong", GapKind::both_wings, 0.76},
-                                           MarginCase{"mild", GapKind::both_wings_long, 0.38},
-                                           MarginCase{"strong", GapKind::both_wings_long, 0.73}));
+                                           MarginCase{"mild", GapKind::both_wings_long, 0.28},
+                                           MarginCase{"strong", GapKind::both_wings_long, 0.62}));
 
 // Each predictor alone, on random30 gaps: at most max_ratio x the better of paper and spline
 // (measured: mirror residual 0.30 / 0.54, mirror periodic 0.30 / 0.45, template 0.20 / 0.40,
