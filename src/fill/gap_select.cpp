@@ -18,6 +18,13 @@ constexpr double k_weight_power = 4.0;
 // residual ties the interpolated one at ~0 mm but copies residuals from far away into the gap).
 constexpr double k_penalty_rel = 0.2;
 constexpr double k_penalty_mm = 1.0;
+// Added to both mean squares of the phase factor (mm^2): an exact interpolation does not make it 0 or
+// infinite.
+constexpr double k_phase_floor_mm2 = 0.01;
+// The factor is kept within [1/this, this]: the other wing tells how the phase changes the
+// interpolation, not by how much on this wing (unbounded: shared phase flight 4 went from 0.08 to
+// 1.14 x its best baseline; [1/4, 4]: 0.58 x; [1/2, 2]: 0.20 x, flight 9's random30 gain kept).
+constexpr double k_phase_factor_max = 2.0;
 // No rms below this (mm): an exact predictor does not get an infinite weight.
 constexpr double k_rms_floor_mm = 0.01;
 // Fewer scored frames than this: no cross-check, the mirror residual alone.
@@ -86,9 +93,22 @@ void score_window(const WingContext& c, const CrossCheckSpec& spec, std::size_t 
   }
 }
 
+// The other wing's scores for the phase factor: hidden over the gap's frames, and over the windows.
+struct PhaseSums {
+  Sums at_gap, at_windows;
+  // The factor of predictor k; 1 when either side scored too few frames.
+  double factor(std::size_t k) const {
+    if (at_gap.scored < k_min_scored_frames || at_windows.scored < k_min_scored_frames) return 1.0;
+    return std::clamp((at_gap.squared_mm2[k] / double(at_gap.scored) + k_phase_floor_mm2) /
+                          (at_windows.squared_mm2[k] / double(at_windows.scored) + k_phase_floor_mm2),
+                      1.0 / k_phase_factor_max, k_phase_factor_max);
+  }
+};
+
 // rms^-power of each predictor (the default's unpenalised), renormalised; the default alone when
-// too few frames were scored.
-GapWeights weights_from(const Sums& sums, const CrossCheckSpec& spec) {
+// too few frames were scored. The predictors of k_phase_factor_predictors have their mean square
+// error multiplied by the phase factor.
+GapWeights weights_from(const Sums& sums, const CrossCheckSpec& spec, const PhaseSums& phase) {
   GapWeights w;
   w.n_scored = sums.scored;
   w.rms_mm.fill(k_nan);
@@ -98,7 +118,8 @@ GapWeights weights_from(const Sums& sums, const CrossCheckSpec& spec) {
   double total = 0.0;
   for (std::size_t k = 0; k < k_n_predictors; ++k) {
     if (!contains(spec.predictors, WingPredictor(k))) continue;
-    w.rms_mm[k] = std::sqrt(sums.squared_mm2[k] / double(sums.scored));
+    const double factor = contains(k_phase_factor_predictors, WingPredictor(k)) ? phase.factor(k) : 1.0;
+    w.rms_mm[k] = std::sqrt(sums.squared_mm2[k] / double(sums.scored) * factor);
     const double rms = k == fallback ? w.rms_mm[k] : w.rms_mm[k] * (1.0 + k_penalty_rel) + k_penalty_mm;
     total += w.weight[k] = std::pow(std::max(rms, k_rms_floor_mm), -k_weight_power);
   }
@@ -126,12 +147,22 @@ CrossCheck cross_check(const WingContext& c, std::size_t first, std::size_t last
     score_window(c, spec, first, last, long(first) + shifts[w], long(last) + shifts[w], std::uint8_t(w), per_window[w]);
     sums += per_window[w];
   }
-  CrossCheck out{weights_from(sums, spec), {}};
+  PhaseSums phase;
+  // A gap shorter than k_min_scored_frames could not score enough frames at its own: factor 1.
+  if (spec.other_wing && spec.needs_other_wing && last - first + 1 >= k_min_scored_frames) {
+    CrossCheckSpec own = spec;
+    own.predictors = PredictorSet(spec.predictors & k_phase_factor_predictors), own.needs_other_wing = false;
+    score_window(*spec.other_wing, own, first, last, long(first), long(last), 0, phase.at_gap);
+    for (std::size_t w = 0; w < n_windows; ++w)
+      score_window(*spec.other_wing, own, first, last, long(first) + shifts[w], long(last) + shifts[w], std::uint8_t(w),
+                   phase.at_windows);
+  }
+  CrossCheck out{weights_from(sums, spec, phase), {}};
   if (kept.empty()) return out;
   // Each window's samples weighted also as the other windows alone would weigh the predictors:
   // what the error estimate learns from, free of the weights' fit to the window itself.
   std::array<GapWeights, k_n_windows> held_out;
-  for (std::size_t w = 0; w < n_windows; ++w) held_out[w] = weights_from(sums.without(per_window[w]), spec);
+  for (std::size_t w = 0; w < n_windows; ++w) held_out[w] = weights_from(sums.without(per_window[w]), spec, phase);
   out.hidden.reserve(kept.size());
   for (auto& [sample, values] : kept) {
     sample.prediction = weighted_prediction(out.weights, values);

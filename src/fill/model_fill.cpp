@@ -86,10 +86,11 @@ std::vector<Eigen::Vector3d> predict_run(const WingContext& ctx, std::span<const
 }
 
 // The one-wing run frames[0..]: positions and the error model's estimates of the mirror residual.
-std::vector<FilledSample> fill_run(const WingContext& ctx, std::span<const std::size_t> frames,
+// `other_ctx`: the other wing's, for the cross-check's phase factor (nullptr: none).
+std::vector<FilledSample> fill_run(const WingContext& ctx, const WingContext* other_ctx, std::span<const std::size_t> frames,
                                    const ModelFillConfig& config, std::size_t n_windows,
                                    std::vector<HiddenSample>* hidden) {
-  const CrossCheckSpec spec{k_all_predictors, ctx.default_predictor(), true, n_windows};
+  const CrossCheckSpec spec{k_all_predictors, ctx.default_predictor(), true, n_windows, other_ctx};
   std::vector<ResidualEstimate> mirror;
   const std::vector<Eigen::Vector3d> positions = predict_run(ctx, frames, spec, config, &mirror, hidden);
   std::vector<FilledSample> out(frames.size());
@@ -112,11 +113,13 @@ struct RunPlan {
   bool keep_hidden = false;
   std::size_t sample_every = 1;  // keep the calibration samples of every n-th run
   std::size_t n_windows = k_n_windows;
+  bool phase_factor = true;  // the one-wing cross-checks scale the own-wing interpolants (gap_select.hpp)
 };
 constexpr std::size_t k_calibration_runs = 4000;
-// Above this many gaps (both wings), each hides only its nearest pair of windows: a long capture's
-// cross-check then costs half, and its many gaps still give the error model plenty of samples
-// (docs/performance.md).
+// Above this many gaps (both wings), each hides only its nearest pair of windows and the one-wing
+// gaps leave out the phase factor: a long capture's cross-check then costs half, and its many gaps
+// still give the error model plenty of samples (docs/performance.md; the phase factor alone cost a
+// 1 M-frame capture 19% of its fill time, 0.45 s).
 constexpr std::size_t k_many_runs = 1000;
 // A both-wing gap of at least this many wingbeats also weighs the neighbouring wingbeats
 // (template_beat) in its cross-check: across half a stroke or more the spline cannot follow the
@@ -130,7 +133,8 @@ RunPlan plan_runs(const Capture& c, const WingSet& ws, bool keep_hidden) {
   std::size_t runs = 0;  // runs of missing wing samples
   for (std::size_t wing : {ws.left, ws.right})
     for (std::size_t f = 0; f < c.n_frames(); ++f) runs += c.is_missing(f, wing) && (f == 0 || !c.is_missing(f - 1, wing));
-  return {keep_hidden, std::max<std::size_t>(1, runs / k_calibration_runs), runs > k_many_runs ? 2 : k_n_windows};
+  const bool many = runs > k_many_runs;
+  return {keep_hidden, std::max<std::size_t>(1, runs / k_calibration_runs), many ? 2 : k_n_windows, !many};
 }
 
 // Every run of `wanted` frames of ctx.wing by `fill`: all in parallel (each reads measured
@@ -166,14 +170,14 @@ bool has_complete_frame(const Capture& c, const WingSet& ws) {
 // One-wing frames of `wing` (missing while `other` is measured): every predictor over the whole
 // capture, weighted per gap by the cross-check.
 // Appends each run and its cross-check's hidden samples to `records` (for the Hankel predictor).
-void fill_one_wing(Capture& c, const BodyPlanes& planes, std::size_t thorax, std::size_t wing, std::size_t other,
-                   double period, const ModelFillConfig& config, const RunPlan& plan, std::vector<GapRecord>& records) {
-  const WingContext ctx{c, planes, thorax, wing, other, period};
+void fill_one_wing(Capture& c, const WingContext& ctx, const WingContext& other_ctx, const ModelFillConfig& config,
+                   const RunPlan& plan, std::vector<GapRecord>& records) {
+  const std::size_t thorax = ctx.thorax, wing = ctx.wing, other = ctx.other;
   std::vector<std::size_t> wanted;
   for (std::size_t f = 0; f < c.n_frames(); ++f)
     if (c.is_missing(f, wing) && measured(c, f, other) && !c.is_missing(f, thorax)) wanted.push_back(f);
   fill_runs(c, ctx, wanted, plan, records, [&](std::span<const std::size_t> frames, std::vector<HiddenSample>* hidden) {
-    return fill_run(ctx, frames, config, plan.n_windows, hidden);
+    return fill_run(ctx, plan.phase_factor ? &other_ctx : nullptr, frames, config, plan.n_windows, hidden);
   });
 }
 
@@ -189,9 +193,10 @@ std::vector<ResidualEstimate> thorax_residual_run(const Capture& c, std::size_t 
 // k_template_min_beats), weighted per gap by the cross-check (windows of the wing hidden beside
 // the gap), the flap spline the default. FillMethod::model, with the
 // error estimate of thorax + residual.
-void fill_both_missing(Capture& c, const BodyPlanes& planes, std::size_t thorax, std::size_t wing, std::size_t other,
-                       double period, const ModelFillConfig& config, const RunPlan& plan, std::vector<GapRecord>& records) {
-  const WingContext ctx{c, planes, thorax, wing, other, period};
+void fill_both_missing(Capture& c, const WingContext& ctx, const ModelFillConfig& config, const RunPlan& plan,
+                       std::vector<GapRecord>& records) {
+  const std::size_t thorax = ctx.thorax, wing = ctx.wing, other = ctx.other;
+  const double period = ctx.period_frames;
   // Only between the wing's first and last measured frames: beyond them is extrapolation.
   std::size_t first = 0, last = c.n_frames();
   while (first < c.n_frames() && !measured(c, first, wing)) ++first;
@@ -244,13 +249,10 @@ void fill_rest_by_spline(Capture& c, std::size_t thorax, std::size_t wing, doubl
 
 // The runs' cross-check errors again, after the Hankel predictor changed the predictions of the
 // hidden samples of the runs it blended into.
-void recalibrate(const Capture& c, const BodyPlanes& planes, const WingSet& ws, double period,
-                 std::vector<GapRecord>& records) {
-  const WingContext left{c, planes, ws.thorax, ws.left, ws.right, period};
-  const WingContext right{c, planes, ws.thorax, ws.right, ws.left, period};
+void recalibrate(const WingContext& left, const WingContext& right, std::vector<GapRecord>& records) {
   parallel_for(records.size(), 0, [&](std::size_t r) {
     GapRecord& g = records[r];
-    if (!g.hidden.empty()) g.calibration = gap_calibration(g.wing == ws.left ? left : right, g.first, g.last, g.hidden, true);
+    if (!g.hidden.empty()) g.calibration = gap_calibration(g.wing == left.wing ? left : right, g.first, g.last, g.hidden, true);
   });
 }
 
@@ -358,10 +360,14 @@ Expected<FillReport> model_fill(Capture& capture, const FillOptions& options, co
   const bool hankel = options.hankel && !config.only;
   const RunPlan plan = plan_runs(capture, ws, hankel && hankel_applicable(capture.n_frames(), period));
   std::vector<GapRecord> records;
-  fill_one_wing(capture, planes, ws.thorax, ws.left, ws.right, period, config, plan, records);
-  fill_one_wing(capture, planes, ws.thorax, ws.right, ws.left, period, config, plan, records);
-  fill_both_missing(capture, planes, ws.thorax, ws.left, ws.right, period, config, plan, records);
-  fill_both_missing(capture, planes, ws.thorax, ws.right, ws.left, period, config, plan, records);
+  // Built once: they cache which samples are measured and the measured roll, which the fill's own
+  // writes (filled samples, never measured ones) do not change.
+  const WingContext left{capture, planes, ws.thorax, ws.left, ws.right, period};
+  const WingContext right{capture, planes, ws.thorax, ws.right, ws.left, period};
+  fill_one_wing(capture, left, right, config, plan, records);
+  fill_one_wing(capture, right, left, config, plan, records);
+  fill_both_missing(capture, left, config, plan, records);
+  fill_both_missing(capture, right, config, plan, records);
   fill_rest_by_spline(capture, ws.thorax, ws.left, period, options.extrapolate);
   fill_rest_by_spline(capture, ws.thorax, ws.right, period, options.extrapolate);
   if (hankel) {
@@ -371,7 +377,7 @@ Expected<FillReport> model_fill(Capture& capture, const FillOptions& options, co
       capture.metadata["fill.hankel"] = fmt::format("window {} frames, rank {}, cross-check rms {:.2f} mm, {} of {} gaps",
                                                     h.window_frames, h.rank, h.cross_check_rms_mm, h.n_gaps_blended,
                                                     records.size());
-    if (h.used) recalibrate(capture, planes, ws, period, records);
+    if (h.used) recalibrate(left, right, records);
   }
   if (!config.only) apply_error_model(capture, records, report);
   for (std::size_t m = 0; m < capture.n_markers(); ++m)

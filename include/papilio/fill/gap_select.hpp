@@ -3,8 +3,11 @@
 // "The papilio fill"). For a one-wing gap of L frames, windows of L measured frames beside it (one
 // and two gap lengths plus a few frames away, both sides) are hidden in turn, with the real gap
 // still missing; every predictor of wing_predictors.hpp predicts the hidden frames from what is
-// left, and its RMS error there decides its weight in the fill of the real gap. Only measured
-// samples are used: never the truth of the gap.
+// left, and its RMS error there decides its weight in the fill of the real gap. The windows lie at
+// other phases of the stroke than the gap; the wing's own interpolants (spline, flap_spline) have
+// their error there scaled by how much harder the same interpolation is for the other wing at the
+// gap's own frames than at those windows (its phase factor, CrossCheckSpec::other_wing). Only
+// measured samples are used: never the truth of the gap.
 #include <array>
 #include <cstddef>
 #include <limits>
@@ -30,7 +33,21 @@ struct CrossCheckSpec {
   bool needs_other_wing = true;
   // The windows hidden: the first n of window_shifts (2: the nearest pair, -s and +s).
   std::size_t n_windows = 4;
+  // The other wing's context (wing and other swapped), for a one-wing gap: the predictors of
+  // k_phase_factor_predictors are also scored on the other wing, hidden over the gap's own frames
+  // and over the same windows, and each one's mean square error beside the gap is multiplied by
+  // (MSE_other at the gap + 0.01 mm^2) / (MSE_other at the windows + 0.01 mm^2), kept within
+  // [1/2, 2]. nullptr: no factor.
+  const WingContext* other_wing = nullptr;
 };
+
+// The predictors the phase factor applies to: they read the wing's own samples only, so what the
+// gap's phase does to them on the other wing is what it does on this one. (The mirrors read the
+// other wing itself; the neighbouring wingbeats read other beats, measured on the other wing but
+// perhaps not on this one.) Measured on the shared flights (random30, seeds 1-100): flight 9
+// 0.75-0.94 -> 0.76-0.86 x the spline, pooled 0.34-0.39 -> 0.33-0.39 x the paper; synthetic
+// strong phase 0.99 -> 0.87 x the spline; flight 9 under phase 2.07 -> 2.61 x (docs/benchmark.md).
+inline constexpr PredictorSet k_phase_factor_predictors = k_own_wing_predictors;
 
 // The cross-check's windows: shifts (frames) of the gap [first, last] that are hidden in turn:
 // -s, +s, -2s, +2s with s = length + 3 (clipped to the capture where they are used).

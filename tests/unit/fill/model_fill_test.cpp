@@ -95,7 +95,7 @@ TEST(ModelFill, ExactOnAMirroredFlightWithAOneWingGap) {
 
 // Pinned margins: papilio's error is at most this fraction of the better of paper and spline, on
 // every protocol (measured, mild / strong: random30 0.19 / 0.32, random60 0.22 / 0.40, phase
-// 1.04 / 1.20 -- the spline is better there, docs/algorithms.md --, both-wings 0.44 / 0.68,
+// 1.06 / 1.17 -- the spline is better there, docs/algorithms.md; 1.04 / 1.20 before the phase factor --, both-wings 0.44 / 0.68,
 // both-wings-long 0.23 / 0.54; 0.33 / 0.65 before its long gaps weighed the neighbouring wingbeats).
 struct MarginCase {
   const char* asymmetry;
@@ -121,7 +121,7 @@ INSTANTIATE_TEST_SUITE_P(Protocols, ModelFillMargin,
                                            MarginCase{"mild", GapKind::random60, 0.26},
                                            MarginCase{"strong", GapKind::random60, 0.45},
                                            MarginCase{"mild", GapKind::phase, 1.12},
-                                           MarginCase{"strong", GapKind::phase, 1.30},
+                                           MarginCase{"strong", GapKind::phase, 1.22},
                                            MarginCase{"mild", GapKind::both_wings, 0.50},
                                            MarginCase{"strong", GapKind::both_wings, 0.76},
                                            MarginCase{"mild", GapKind::both_wings_long, 0.28},
@@ -211,10 +211,33 @@ TEST(GapSelect, ModelFillFollowsTheCrossCheck) {
   test::cut(c, 2, 130, 40);
   const Capture gapped = c;
   ASSERT_TRUE(model_fill(c, FillOptions{}));
-  EXPECT_LT(test::mean_error_mm(c, truth, 2, gapped), 0.05);
+  // 0.057 mm: the phase factor, read off the flapping right wing, lends the flap spline a little
+  // weight beside the exact spline on this (unflapping, cubic) left wing; below 0.05 without it.
+  EXPECT_LT(test::mean_error_mm(c, truth, 2, gapped), 0.1);
   Capture mirror_only = gapped;
   ASSERT_TRUE(model_fill(mirror_only, FillOptions{}, ModelFillConfig{mirror_residual}));
   EXPECT_GT(test::mean_error_mm(mirror_only, truth, 2, gapped), 1.0);
+}
+
+// The right wing moves along a straight line over frames 120-180: its spline across the gap's own
+// frames (130-169) is nearly exact, across the windows beside the gap it is not, so the phase
+// factor scales the left wing's own interpolants down, to its bound (mean square / 2), and only them.
+TEST(GapSelect, ThePhaseFactorScalesTheOwnWingInterpolantsByTheOtherWing) {
+  Capture c = test::mirrored_flight();
+  const Eigen::Vector3d a = c.position(120, 1), b = c.position(180, 1);
+  for (std::size_t f = 120; f <= 180; ++f) c.set_position(f, 1, a + (b - a) * (double(f) - 120.0) / 60.0, FillMethod::measured);
+  test::cut(c, 2, 130, 40);
+  const BodyPlanes planes = body_planes(c, 0, FillOptions{});
+  const double period = flap_period_frames(c, require_wing_set(c).value());
+  const WingContext left{c, planes, 0, 2, 1, period}, right{c, planes, 0, 1, 2, period};
+  CrossCheckSpec spec{k_all_predictors, left.default_predictor(), true};
+  const GapWeights without = cross_check_weights(left, 130, 169, spec);
+  spec.other_wing = &right;
+  const GapWeights with = cross_check_weights(left, 130, 169, spec);
+  EXPECT_NEAR(with.rms_mm[std::size_t(spline)], without.rms_mm[std::size_t(spline)] / std::sqrt(2.0), 1e-9);
+  EXPECT_LT(with.rms_mm[std::size_t(flap_spline)], without.rms_mm[std::size_t(flap_spline)]);
+  for (WingPredictor p : {mirror_residual, mirror_periodic, template_beat, mirror_two_line})
+    EXPECT_EQ(with.rms_mm[std::size_t(p)], without.rms_mm[std::size_t(p)]) << int(p);
 }
 
 TEST(GapSelect, WeightedPredictionSkipsNaNAndRenormalises) {

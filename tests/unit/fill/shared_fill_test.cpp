@@ -1,5 +1,6 @@
-// papilio's fill on the shared (real) flights: the flap spline on both-wing gaps, and the estimated
-// error calibrated on each capture's own cross-check. The flights come from ../shared.
+// papilio's fill on the shared (real) flights: the flap spline on both-wing gaps, flight 9 and the
+// long both-wing gaps against the spline, and the estimated error calibrated on each capture's own
+// cross-check. The flights come from ../shared.
 #include <algorithm>
 #include <string>
 
@@ -42,15 +43,37 @@ test::GapScore pooled(const std::vector<Capture>& flights, GapKind kind, const s
   return all;
 }
 
+bool fill_spline(Capture& c) { return run_fill(c, FillOptions{.method = "spline"}).has_value(); }
+bool fill_papilio(Capture& c) { return model_fill(c, FillOptions{}).has_value(); }
+
 TEST(SharedFlightFill, FlapSplineBeatsTheSplineWhereBothWingsAreMissing) {
   const std::vector<Capture> flights = shared_flights();
-  const double spline = pooled(flights, GapKind::both_wings, [](Capture& c) {
-                          return run_fill(c, FillOptions{.method = "spline"}).has_value();
-                        }).mean_mm();
+  const double spline = pooled(flights, GapKind::both_wings, fill_spline).mean_mm();
   const double flap = pooled(flights, GapKind::both_wings, [](Capture& c) {
                         return model_fill(c, FillOptions{}, ModelFillConfig{WingPredictor::flap_spline}).has_value();
                       }).mean_mm();
   EXPECT_LT(flap, 0.95 * spline) << "flap " << flap << " spline " << spline;  // measured 0.92x here, 0.84x over seeds 1-20
+}
+
+// Flight 9, whose wings are the butterfly's own (not mirrored): below the spline on random30 gaps,
+// seeds 1-20 (0.80 x here and under bench-fill; 0.87 x before the cross-check's phase factor).
+TEST(SharedFlightFill, FlightNineBeatsTheSpline) {
+  const Capture flight9 = shared_flights()[8];
+  double papilio = 0.0, spline = 0.0;
+  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+    papilio += test::score_fill_with(flight9, flight9, GapKind::random30, seed, fill_papilio).mean_mm();
+    spline += test::score_fill_with(flight9, flight9, GapKind::random30, seed, fill_spline).mean_mm();
+  }
+  EXPECT_LT(papilio, 0.85 * spline) << "papilio " << papilio << " spline " << spline;  // measured 0.80x
+}
+
+// Both wings missing in 10-60-frame stretches: the long ones weigh the neighbouring wingbeats
+// (bench-fill, seeds 1-100: 0.76-0.81 x the spline; 0.89-0.91 x before).
+TEST(SharedFlightFill, LongBothWingGapsBeatTheSpline) {
+  const std::vector<Capture> flights = shared_flights();
+  const double spline = pooled(flights, GapKind::both_wings_long, fill_spline).mean_mm();
+  const double papilio = pooled(flights, GapKind::both_wings_long, fill_papilio).mean_mm();
+  EXPECT_LT(papilio, 0.86 * spline) << "papilio " << papilio << " spline " << spline;  // measured 0.81x here
 }
 
 // About 68% of the true errors below the estimate, within each third of the estimates too, and the
