@@ -102,9 +102,10 @@ void add_process(CLI::App& app, Action& action) {
   sub->add_flag("--timings", args->timings, "print the stage times (read, fill, smooth, write; s) as JSON on stderr");
   sub->add_flag("--extrapolate", args->extrapolate, "also fill before the first / after the last known frame");
   sub->add_flag("--no-hankel", args->no_hankel,
-                "method papilio: leave out the periodic low-rank predictor (most of the fill's time up to 50k frames)");
+                "method papilio: leave out the periodic low-rank predictor (most of the fill's time on a short capture)");
   sub->add_option("--params", args->params,
-                  "JSON {\"method\", \"step_m\", \"max_gap_frames\", \"sg_window\", \"sg_order\"}; flags override it")
+                  "JSON {\"method\", \"step_m\", \"max_gap_frames\", \"sg_window\", \"sg_order\", \"clean\", \"hankel\"}; flags "
+                  "override it")
       ->type_name("FILE");
   sub->add_option("--json", args->json_out, "also write the summary as JSON to OUT ('-' = stdout only)")
       ->type_name("OUT");

@@ -15,8 +15,8 @@ struct FillOptions {
   std::size_t max_gap_frames = 0;  // gaps longer than this stay missing, 0 = fill all (CLI --max-gap-frames)
   bool extrapolate = false;       // fill before the first / after the last measured frame (CLI --extrapolate)
   bool hankel = true;             // method papilio: blend in the periodic low-rank predictor
-                                  // (hankel_predictor.hpp), most of the fill's time on a capture
-                                  // of up to 50k frames (CLI --no-hankel clears it)
+                                  // (hankel_predictor.hpp), most of the fill's time on a short
+                                  // capture: 0.94 of 1.0 s on 400 frames (CLI --no-hankel clears it)
   // Fails (usage) naming the CLI option: unknown method (listing the known ones), m = 0, h <= 0.
   Status validate() const;
 };

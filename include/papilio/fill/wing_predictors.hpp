@@ -60,7 +60,8 @@ BodyPlanes body_planes(const Capture& capture, std::size_t thorax, const FillOpt
 // One wing to predict and the other to mirror. The capture's thorax must be filled already.
 // The constructor reads, once per frame, what every span of every gap asks again (about sixty
 // times per frame on a 500 Hz capture): which samples are measured, and the roll angle of the
-// wing vector. The capture must not change while the context is in use.
+// wing vector. Its measured samples and its thorax must not change while the context is in use
+// (the fill writes filled samples only, so one context serves the whole fill).
 struct WingContext {
   WingContext(const Capture& capture, const BodyPlanes& planes, std::size_t thorax, std::size_t wing,
               std::size_t other, double period_frames);

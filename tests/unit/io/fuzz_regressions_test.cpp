@@ -44,6 +44,23 @@ TEST(FuzzRegressions, EverySavedInputIsAcceptedOrCleanlyRejected) {
     EXPECT_NE(replay(input), Outcome::bad_message) << input.file;
 }
 
+// The harness runs `process` without the Hankel predictor (fuzz_support.hpp), so the timeout this
+// input once gave (64 s in the Hankel completion under ASan) is checked here with the defaults:
+// the predictor is left out, with its note, because one wing is 1% measured.
+TEST(FuzzRegressions, TheMostlyUnmeasuredTrcLeavesOutTheHankelPredictor) {
+  const std::string bytes = test::read_text(k_regressions / "process" / "trc-mostly-unmeasured-timeout.trc");
+  auto capture = io::parse_capture(*io::find_format("trc"), bytes, fuzz_context());
+  ASSERT_TRUE(capture) << capture.error().message;
+  ASSERT_TRUE(io::assign_roles(*capture, io::MarkerMap{}, true));
+  const auto result = pipeline::process(std::move(*capture), pipeline::ProcessOptions{});
+  ASSERT_TRUE(result) << result.error().message;
+  bool noted = false;
+  for (const std::string& note : result->notes)
+    noted = noted || note.find("of the wings' samples are measured") != std::string::npos;
+  EXPECT_TRUE(noted);
+  EXPECT_FALSE(result->capture.metadata.count("fill.hankel"));
+}
+
 TEST(FuzzRegressions, EveryFolderNamesAHarness) {
   for (const auto& dir : fs::directory_iterator(k_regressions)) {
     const std::string name = dir.path().filename().string();
