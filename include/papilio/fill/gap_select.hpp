@@ -45,7 +45,7 @@ struct CrossCheckSpec {
 // gap's phase does to them on the other wing is what it does on this one. (The mirrors read the
 // other wing itself; the neighbouring wingbeats read other beats, measured on the other wing but
 // perhaps not on this one.) Measured on the shared flights (random30, seeds 1-100): flight 9
-// 0.75-0.94 -> 0.76-0.86 x the spline, pooled 0.34-0.39 -> 0.33-0.39 x the paper; synthetic
+// 0.75-0.94 -> 0.76-0.86 x the spline (fresh seeds 101-200: 0.84-1.00 x), pooled 0.34-0.39 -> 0.33-0.39 x the paper; synthetic
 // strong phase 0.99 -> 0.87 x the spline; flight 9 under phase 2.07 -> 2.61 x (docs/benchmark.md).
 inline constexpr PredictorSet k_phase_factor_predictors = k_own_wing_predictors;
 
