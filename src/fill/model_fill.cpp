@@ -112,8 +112,10 @@ using RunFill = std::function<std::vector<FilledSample>(std::span<const std::siz
 struct RunPlan {
   bool keep_hidden = false;
   std::size_t sample_every = 1;  // keep the calibration samples of every n-th run
-  std::size_t n_windows = k_n_windows;
-  bool phase_factor = true;  // the one-wing cross-checks scale the own-wing interpolants (gap_select.hpp)
+  bool many_runs = false;        // more than k_many_runs runs: the cheaper cross-check below
+  std::size_t n_windows() const { return many_runs ? 2 : k_n_windows; }
+  // Whether the one-wing cross-checks scale the own-wing interpolants (gap_select.hpp).
+  bool phase_factor() const { return !many_runs; }
 };
 constexpr std::size_t k_calibration_runs = 4000;
 // Above this many gaps (both wings), each hides only its nearest pair of windows and the one-wing
@@ -133,8 +135,7 @@ RunPlan plan_runs(const Capture& c, const WingSet& ws, bool keep_hidden) {
   std::size_t runs = 0;  // runs of missing wing samples
   for (std::size_t wing : {ws.left, ws.right})
     for (std::size_t f = 0; f < c.n_frames(); ++f) runs += c.is_missing(f, wing) && (f == 0 || !c.is_missing(f - 1, wing));
-  const bool many = runs > k_many_runs;
-  return {keep_hidden, std::max<std::size_t>(1, runs / k_calibration_runs), many ? 2 : k_n_windows, !many};
+  return {keep_hidden, std::max<std::size_t>(1, runs / k_calibration_runs), runs > k_many_runs};
 }
 
 // Every run of `wanted` frames of ctx.wing by `fill`: all in parallel (each reads measured
@@ -177,7 +178,7 @@ void fill_one_wing(Capture& c, const WingContext& ctx, const WingContext& other_
   for (std::size_t f = 0; f < c.n_frames(); ++f)
     if (c.is_missing(f, wing) && measured(c, f, other) && !c.is_missing(f, thorax)) wanted.push_back(f);
   fill_runs(c, ctx, wanted, plan, records, [&](std::span<const std::size_t> frames, std::vector<HiddenSample>* hidden) {
-    return fill_run(ctx, plan.phase_factor ? &other_ctx : nullptr, frames, config, plan.n_windows, hidden);
+    return fill_run(ctx, plan.phase_factor() ? &other_ctx : nullptr, frames, config, plan.n_windows(), hidden);
   });
 }
 
@@ -208,7 +209,7 @@ void fill_both_missing(Capture& c, const WingContext& ctx, const ModelFillConfig
     PredictorSet set = k_own_wing_predictors;
     if (std::isfinite(period) && double(frames.back() - frames.front() + 1) >= k_template_min_beats * period)
       set |= predictor_bit(WingPredictor::template_beat);
-    const CrossCheckSpec spec{set, WingPredictor::flap_spline, false, plan.n_windows};
+    const CrossCheckSpec spec{set, WingPredictor::flap_spline, false, plan.n_windows()};
     const ModelFillConfig own = config.only && contains(set, *config.only) ? config : ModelFillConfig{};
     const std::vector<Eigen::Vector3d> positions = predict_run(ctx, frames, spec, own, nullptr, hidden);
     std::vector<ResidualEstimate> est = thorax_residual_run(c, thorax, wing, frames, period);
