@@ -19,6 +19,10 @@ constexpr double k_roll_blend_rad = 0.25;
 
 std::size_t span_size(const FrameSpan& s) { return s.last - s.first + 1; }
 
+// Where a mirror of the other wing is defined: the other wing measured, the thorax present, the
+// reference plane defined.
+constexpr std::uint8_t k_mirror_defined = WingContext::k_other_measured | WingContext::k_thorax_present | WingContext::k_plane;
+
 // phi (rad) across a span from the frames with thorax, other wing and known wing, unwrapped by pi,
 // held beyond the ends; empty without samples. Two interpolants across a run of unknown frames:
 //   blended:  w cubic + (1 - w) PCHIP (below);
@@ -29,16 +33,32 @@ std::size_t span_size(const FrameSpan& s) { return s.last - s.first + 1; }
 class RollCurve {
  public:
   RollCurve() = default;
-  RollCurve(const WingContext& c, const FrameSpan& s) {
-    m_x.reserve(span_size(s)), m_y.reserve(span_size(s));  // one allocation each, not a growth series
-    for (std::size_t i = 0; i < span_size(s); ++i) {
-      const std::size_t f = s.first + i;
-      if (!s.known[i]) continue;
-      const double phi = c.raw_roll_rad[f];  // NaN unless thorax and other wing are measured too
-      if (std::isnan(phi)) continue;
+  // The curve where a mirror reads it: at the frames `at` (ascending, in the span) and at the
+  // span's known frames without a measured roll (a filled thorax). Through the span's known roll
+  // samples, at most k_window_knots beyond those frames each side: a knot's influence on the cubic
+  // decays by ~0.27 per knot and PCHIP reads one knot each side, so there this equals the curve
+  // through every sample of the span to rounding, at a cost that follows them instead of the span.
+  RollCurve(const WingContext& c, const FrameSpan& s, std::span<const std::size_t> at) {
+    if (at.empty()) return;
+    constexpr std::size_t k_window_knots = 16;
+    const auto has_roll = [&](std::size_t i) { return s.known[i] && !std::isnan(c.raw_roll_rad[s.first + i]); };
+    const auto reads_curve = [&](std::size_t i) {
+      return s.known[i] && !has_roll(i) && c.has(s.first + i, k_mirror_defined);
+    };
+    std::size_t lo = at.front() - s.first, hi = at.back() - s.first;
+    for (std::size_t i = 0; i < lo; ++i)
+      if (reads_curve(i)) lo = i;
+    for (std::size_t i = span_size(s); i-- > hi + 1;)
+      if (reads_curve(i)) hi = i;
+    for (std::size_t k = 0; k < k_window_knots && lo > 0;) k += has_roll(--lo) ? 1 : 0;
+    for (std::size_t k = 0; k < k_window_knots && hi + 1 < span_size(s);) k += has_roll(++hi) ? 1 : 0;
+    m_x.reserve(hi + 1 - lo), m_y.reserve(hi + 1 - lo);  // one allocation each, not a growth series
+    for (std::size_t i = lo; i <= hi; ++i) {
+      if (!has_roll(i)) continue;  // NaN unless thorax and other wing are measured too
+      const double phi = c.raw_roll_rad[s.first + i];
       // The plane is the same for phi and phi +- pi: keep phi continuous.
       const double v = m_y.empty() ? phi : phi + std::round((m_y.back() - phi) / M_PI) * M_PI;
-      m_x.push_back(double(f));
+      m_x.push_back(double(s.first + i));
       m_y.push_back(v);
     }
     if (m_x.empty()) return;
@@ -74,17 +94,21 @@ class RollCurve {
 };
 
 // The mirror of the other wing through the plane of roll phi: defined where the other wing is
-// measured, the thorax present and the reference plane defined, given a roll curve.
+// measured, the thorax present and the reference plane defined, given a roll curve. At the span's
+// known frames phi is the measured roll, the curve's own knot there (the same plane to rounding:
+// phi and phi + pi give one plane); the curve gives it at the others.
 struct MirrorBase {
   const WingContext& c;
+  const FrameSpan& s;
   const RollCurve& roll;
   bool two_line = false;  // RollCurve::two_line_at instead of the blend
 
   bool defined(std::size_t f) const {
-    return !roll.empty() && c.has(f, WingContext::k_other_measured | WingContext::k_thorax_present | WingContext::k_plane);
+    return !roll.empty() && c.has(f, k_mirror_defined);
   }
   Eigen::Vector3d at(std::size_t f) const {
-    const double phi = two_line ? roll.two_line_at(f) : roll.at(f);
+    const double measured = s.known[f - s.first] ? c.raw_roll_rad[f] : k_nan;
+    const double phi = !std::isnan(measured) ? measured : two_line ? roll.two_line_at(f) : roll.at(f);
     const Eigen::Vector3d n = actual_normal(c.planes.axes[f], c.planes.n_zero[f], phi);
     return mirror_point(c.capture.position(f, c.other), c.capture.position(f, c.thorax), n);
   }
@@ -312,16 +336,16 @@ WingPredictions predict_wing(const WingContext& context, const FrameSpan& span, 
   for (auto& v : out.value) v.assign(at.size(), k_nan3);
   const bool mirrors = contains(predictors, mirror_residual) || contains(predictors, mirror_periodic) ||
                        contains(predictors, mirror_two_line);
-  const RollCurve roll = mirrors ? RollCurve(context, span) : RollCurve();
+  const RollCurve roll = mirrors ? RollCurve(context, span, at) : RollCurve();
   if (contains(predictors, mirror_residual) || contains(predictors, mirror_periodic)) {
-    const MirrorBase mirror{context, roll};
+    const MirrorBase mirror{context, span, roll};
     const LocalScale scale = purpose == Purpose::fill ? LocalScale::compute : LocalScale::skip;
     out.mirror = residual_at(context.capture, context.wing, span, mirror, at, context.period_frames, scale);
     if (contains(predictors, mirror_residual)) out.value[std::size_t(mirror_residual)] = add_residual(mirror, out.mirror, at, false);
     if (contains(predictors, mirror_periodic)) out.value[std::size_t(mirror_periodic)] = add_residual(mirror, out.mirror, at, true);
   }
   if (contains(predictors, mirror_two_line)) {
-    const MirrorBase kinked{context, roll, true};
+    const MirrorBase kinked{context, span, roll, true};
     out.value[std::size_t(mirror_two_line)] = add_residual(
         kinked, residual_at(context.capture, context.wing, span, kinked, at, k_nan, LocalScale::skip), at, false);
   }
