@@ -5,6 +5,7 @@
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <numeric>
 
 #include <fmt/core.h>
 
@@ -52,19 +53,12 @@ std::vector<std::pair<std::size_t, std::size_t>> consecutive_runs(const std::vec
   return runs;
 }
 
-// One filled sample: position (mm) and estimated error (mm); NaN position = left missing.
-struct FilledSample {
-  Eigen::Vector3d position;
-  double error_mm = k_nan;
-};
-
 // The positions of the run frames[0..] of consecutive wanted frames: the predictors of `spec`
-// weighted by the cross-check (or config.only alone). Reads measured samples only, so runs can be
-// computed in parallel. `mirror` receives the mirror residual's estimates (for the error model)
-// when the spec has the mirror.
+// weighted by the cross-check (or config.only alone); NaN where left missing. Reads measured
+// samples only, so runs can be computed in parallel.
 std::vector<Eigen::Vector3d> predict_run(const WingContext& ctx, std::span<const std::size_t> frames,
                                          const CrossCheckSpec& spec, const ModelFillConfig& config,
-                                         std::vector<ResidualEstimate>* mirror, std::vector<HiddenSample>* hidden) {
+                                         std::vector<HiddenSample>* hidden) {
   GapWeights w;
   if (config.only) w.weight[std::size_t(*config.only)] = 1.0;
   else {
@@ -74,37 +68,28 @@ std::vector<Eigen::Vector3d> predict_run(const WingContext& ctx, std::span<const
   }
   const FrameSpan span = run_span(ctx.capture, ctx.wing, frames.front(), frames.back(), ctx.period_frames);
   const PredictorSet asked = config.only ? PredictorSet(spec.predictors | predictor_bit(*config.only)) : spec.predictors;
-  WingPredictions p = predict_wing(ctx, span, frames, Purpose::fill, asked);
+  const WingPredictions p = predict_wing(ctx, span, frames, Purpose::cross_check, asked);
   std::vector<Eigen::Vector3d> out(frames.size());
   for (std::size_t i = 0; i < frames.size(); ++i) {
     std::array<Eigen::Vector3d, k_n_predictors> values;
     for (std::size_t k = 0; k < k_n_predictors; ++k) values[k] = p.value[k][i];
     out[i] = weighted_prediction(w, values);
   }
-  if (mirror) *mirror = std::move(p.mirror);
   return out;
 }
 
-// The one-wing run frames[0..]: positions and the error model's estimates of the mirror residual.
-// `other_ctx`: the other wing's, for the cross-check's phase factor (nullptr: none).
-std::vector<FilledSample> fill_run(const WingContext& ctx, const WingContext* other_ctx, std::span<const std::size_t> frames,
-                                   const ModelFillConfig& config, std::size_t n_windows,
-                                   std::vector<HiddenSample>* hidden) {
+// The one-wing run frames[0..]. `other_ctx`: the other wing's, for the cross-check's phase factor
+// (nullptr: none).
+std::vector<Eigen::Vector3d> fill_run(const WingContext& ctx, const WingContext* other_ctx,
+                                      std::span<const std::size_t> frames, const ModelFillConfig& config,
+                                      std::size_t n_windows, std::vector<HiddenSample>* hidden) {
   const CrossCheckSpec spec{k_all_predictors, ctx.default_predictor(), true, n_windows, other_ctx};
-  std::vector<ResidualEstimate> mirror;
-  const std::vector<Eigen::Vector3d> positions = predict_run(ctx, frames, spec, config, &mirror, hidden);
-  std::vector<FilledSample> out(frames.size());
-  for (std::size_t i = 0; i < frames.size(); ++i) {
-    out[i].position = positions[i];
-    mirror[i].from_mirror = true;
-    out[i].error_mm = estimated_error_mm(mirror[i], ctx.period_frames);
-  }
-  return out;
+  return predict_run(ctx, frames, spec, config, hidden);
 }
 
 // Fills one run of consecutive frames; writes the cross-check's hidden samples to `hidden` when
 // it is not null.
-using RunFill = std::function<std::vector<FilledSample>(std::span<const std::size_t>, std::vector<HiddenSample>*)>;
+using RunFill = std::function<std::vector<Eigen::Vector3d>(std::span<const std::size_t>, std::vector<HiddenSample>*)>;
 
 // How the runs of a capture are cross-checked, and what the fill keeps of each run's cross-check:
 // its errors (for the error estimate; the samples themselves for at most about
@@ -139,27 +124,27 @@ RunPlan plan_runs(const Capture& c, const WingSet& ws, bool keep_hidden) {
 }
 
 // Every run of `wanted` frames of ctx.wing by `fill`: all in parallel (each reads measured
-// samples only), then written (FillMethod::model; NaN positions stay missing). Each run is
-// appended to `records` with its cross-check's errors (and hidden samples, as `keep` says).
+// samples only), then written (FillMethod::model, no error estimate yet; NaN positions stay
+// missing). Each run is appended to `records` with its cross-check's errors (and hidden samples,
+// as `keep` says).
 void fill_runs(Capture& c, const WingContext& ctx, const std::vector<std::size_t>& wanted, const RunPlan& plan,
-               std::vector<GapRecord>& records, const RunFill& fill) {
+               bool one_wing, std::vector<GapRecord>& records, const RunFill& fill) {
   const std::size_t wing = ctx.wing;
   const std::vector<std::pair<std::size_t, std::size_t>> runs = consecutive_runs(wanted);
-  std::vector<std::vector<FilledSample>> filled(runs.size());
+  std::vector<std::vector<Eigen::Vector3d>> filled(runs.size());
   const std::size_t first_record = records.size();
   records.resize(first_record + runs.size());
   parallel_for(runs.size(), 0, [&](std::size_t r) {
     const auto [i0, i1] = runs[r];
     GapRecord& record = records[first_record + r];
-    record = {wing, wanted[i0], wanted[i1], {}, {}};
+    record = {wing, wanted[i0], wanted[i1], one_wing, {}, {}};
     filled[r] = fill(std::span<const std::size_t>(wanted).subspan(i0, i1 - i0 + 1), &record.hidden);
     record.calibration = gap_calibration(ctx, record.first, record.last, record.hidden, r % plan.sample_every == 0);
     if (!plan.keep_hidden) record.hidden = {};
   });
   for (std::size_t r = 0; r < runs.size(); ++r)
     for (std::size_t i = 0; i < filled[r].size(); ++i)
-      if (filled[r][i].position.allFinite())
-        c.set_position(wanted[runs[r].first + i], wing, filled[r][i].position, FillMethod::model, filled[r][i].error_mm);
+      if (filled[r][i].allFinite()) c.set_position(wanted[runs[r].first + i], wing, filled[r][i], FillMethod::model);
 }
 
 bool has_complete_frame(const Capture& c, const WingSet& ws) {
@@ -177,7 +162,7 @@ void fill_one_wing(Capture& c, const WingContext& ctx, const WingContext& other_
   std::vector<std::size_t> wanted;
   for (std::size_t f = 0; f < c.n_frames(); ++f)
     if (c.is_missing(f, wing) && measured(c, f, other) && !c.is_missing(f, thorax)) wanted.push_back(f);
-  fill_runs(c, ctx, wanted, plan, records, [&](std::span<const std::size_t> frames, std::vector<HiddenSample>* hidden) {
+  fill_runs(c, ctx, wanted, plan, true, records, [&](std::span<const std::size_t> frames, std::vector<HiddenSample>* hidden) {
     return fill_run(ctx, plan.phase_factor() ? &other_ctx : nullptr, frames, config, plan.n_windows(), hidden);
   });
 }
@@ -192,8 +177,7 @@ std::vector<ResidualEstimate> thorax_residual_run(const Capture& c, std::size_t 
 // Frames where `wing` and `other` are both missing (the thorax present): the predictors that read
 // the wing alone (spline, flap spline; the neighbouring wingbeats too in a gap of at least
 // k_template_min_beats), weighted per gap by the cross-check (windows of the wing hidden beside
-// the gap), the flap spline the default. FillMethod::model, with the
-// error estimate of thorax + residual.
+// the gap), the flap spline the default. FillMethod::model.
 void fill_both_missing(Capture& c, const WingContext& ctx, const ModelFillConfig& config, const RunPlan& plan,
                        std::vector<GapRecord>& records) {
   const std::size_t thorax = ctx.thorax, wing = ctx.wing, other = ctx.other;
@@ -205,21 +189,13 @@ void fill_both_missing(Capture& c, const WingContext& ctx, const ModelFillConfig
   std::vector<std::size_t> wanted;
   for (std::size_t f = first; f < last; ++f)
     if (c.is_missing(f, wing) && !measured(c, f, other) && !c.is_missing(f, thorax)) wanted.push_back(f);
-  fill_runs(c, ctx, wanted, plan, records, [&](std::span<const std::size_t> frames, std::vector<HiddenSample>* hidden) {
+  fill_runs(c, ctx, wanted, plan, false, records, [&](std::span<const std::size_t> frames, std::vector<HiddenSample>* hidden) {
     PredictorSet set = k_own_wing_predictors;
     if (std::isfinite(period) && double(frames.back() - frames.front() + 1) >= k_template_min_beats * period)
       set |= predictor_bit(WingPredictor::template_beat);
     const CrossCheckSpec spec{set, WingPredictor::flap_spline, false, plan.n_windows()};
     const ModelFillConfig own = config.only && contains(set, *config.only) ? config : ModelFillConfig{};
-    const std::vector<Eigen::Vector3d> positions = predict_run(ctx, frames, spec, own, nullptr, hidden);
-    std::vector<ResidualEstimate> est = thorax_residual_run(c, thorax, wing, frames, period);
-    std::vector<FilledSample> out(frames.size());
-    for (std::size_t i = 0; i < frames.size(); ++i) {
-      out[i].position = positions[i];
-      est[i].interpolated = positions[i] - c.position(frames[i], thorax);
-      out[i].error_mm = estimated_error_mm(est[i], period);
-    }
-    return out;
+    return predict_run(ctx, frames, spec, own, hidden);
   });
 }
 
@@ -278,8 +254,8 @@ RunEdges run_edges(const Capture& c, std::size_t wing, std::size_t first, std::s
 
 // Every recorded run's filled samples get the estimate calibrated on the capture's own
 // cross-check (error_calibration.hpp); a run whose windows scored too few samples takes the
-// median RMS of the capture's runs. Without enough samples to fit, the estimates stay (a note).
-void apply_error_model(Capture& c, const std::vector<GapRecord>& records, FillReport& report) {
+// median RMS of the capture's runs. False (and a note) without enough samples to fit.
+bool apply_error_model(Capture& c, const std::vector<GapRecord>& records, FillReport& report) {
   std::vector<const GapCalibration*> calibrations;
   std::vector<std::size_t> lengths;
   std::vector<double> rms;
@@ -292,7 +268,7 @@ void apply_error_model(Capture& c, const std::vector<GapRecord>& records, FillRe
     if (!records.empty())
       report.notes.push_back("too few measured windows beside the gaps to calibrate the estimated error on this "
                              "capture: it comes from the synthetic-flight model");
-    return;
+    return false;
   }
   std::nth_element(rms.begin(), rms.begin() + std::ptrdiff_t(rms.size() / 2), rms.end());
   const double median_rms = rms[rms.size() / 2];
@@ -306,6 +282,32 @@ void apply_error_model(Capture& c, const std::vector<GapRecord>& records, FillRe
     for (std::size_t f = r.first; f <= r.last; ++f)
       if (c.fill(f, r.wing) == FillMethod::model)
         c.set_error_mm(f, r.wing, calibrated_error_mm(model, rho, edges.distance(f), double(r.last - r.first + 1)));
+  });
+  return true;
+}
+
+// The synthetic-flight model's estimates (estimated_error_mm) for every recorded run's filled
+// samples, where the capture's own cross-check could not calibrate one: a one-wing run's from the
+// mirror residual, a both-wing run's from thorax + residual compared with the fill. Computed only
+// then, since they read the residual at every known frame around each run.
+void synthetic_error_estimates(Capture& c, const WingContext& left, const WingContext& right,
+                               const std::vector<GapRecord>& records) {
+  parallel_for(records.size(), 0, [&](std::size_t r) {
+    const GapRecord& g = records[r];
+    const WingContext& ctx = g.wing == left.wing ? left : right;
+    std::vector<std::size_t> frames(g.last - g.first + 1);
+    std::iota(frames.begin(), frames.end(), g.first);
+    std::vector<ResidualEstimate> est =
+        g.one_wing ? predict_wing(ctx, run_span(c, g.wing, g.first, g.last, ctx.period_frames), frames, Purpose::fill,
+                                  predictor_bit(WingPredictor::mirror_residual)).mirror
+                   : thorax_residual_run(c, ctx.thorax, g.wing, frames, ctx.period_frames);
+    for (std::size_t i = 0; i < frames.size(); ++i) {
+      const std::size_t f = frames[i];
+      if (c.fill(f, g.wing) != FillMethod::model) continue;
+      if (g.one_wing) est[i].from_mirror = true;
+      else est[i].interpolated = c.position(f, g.wing) - c.position(f, ctx.thorax);
+      c.set_error_mm(f, g.wing, estimated_error_mm(est[i], ctx.period_frames));
+    }
   });
 }
 
@@ -380,7 +382,7 @@ Expected<FillReport> model_fill(Capture& capture, const FillOptions& options, co
                                                     records.size());
     if (h.used) recalibrate(left, right, records);
   }
-  if (!config.only) apply_error_model(capture, records, report);
+  if (config.only || !apply_error_model(capture, records, report)) synthetic_error_estimates(capture, left, right, records);
   for (std::size_t m = 0; m < capture.n_markers(); ++m)
     if (m != ws.thorax) spline_fill_marker(capture, m, options.extrapolate);
   return report;

@@ -32,6 +32,7 @@ namespace papilio::fill {
 struct GapRecord {
   std::size_t wing = 0;
   std::size_t first = 0, last = 0;
+  bool one_wing = false;  // the other wing measured across the run (else both wings missing)
   std::vector<HiddenSample> hidden;
   GapCalibration calibration;
 };

@@ -3,7 +3,9 @@
 #include <cmath>
 #include <functional>
 #include <numbers>
+#include <optional>
 #include <ostream>
+#include <string>
 
 #include <gtest/gtest.h>
 
@@ -81,6 +83,30 @@ TEST(ModelFill, NeverChangesAMeasuredSampleAndEstimatesEveryFilledOne) {
         EXPECT_EQ(filled.fill(f, m), FillMethod::measured);
       }
     }
+}
+
+// Two 3-frame gaps (one wing, then both) give the cross-check 24 hidden samples at most, fewer
+// than the calibration fits on: every filled sample still gets an estimate, the synthetic-flight
+// model's (computed only on this path), and a note says so. The same with one predictor alone,
+// where the calibration is not run at all.
+TEST(ModelFill, WithTooFewWindowsTheEstimateComesFromTheSyntheticModel) {
+  for (const std::optional<WingPredictor> only : {std::optional<WingPredictor>(), std::optional(WingPredictor::spline)}) {
+    Capture c = test::mirrored_flight();
+    const WingSet ws = require_wing_set(c).value();
+    test::cut(c, ws.left, 100, 3);
+    test::cut(c, ws.left, 200, 3), test::cut(c, ws.right, 200, 3);
+    const Expected<FillReport> report = model_fill(c, FillOptions{}, ModelFillConfig{only});
+    ASSERT_TRUE(report);
+    bool noted = false;
+    for (const std::string& note : report->notes) noted = noted || note.find("synthetic-flight model") != std::string::npos;
+    EXPECT_EQ(noted, !only.has_value());
+    EXPECT_EQ(c.metadata.count("fill.error_model"), 0u);
+    for (const std::size_t first : {100, 200})
+      for (std::size_t f = first; f < first + 3; ++f) {
+        EXPECT_EQ(c.fill(f, ws.left), FillMethod::model) << f;
+        EXPECT_TRUE(std::isfinite(c.error_mm(f, ws.left)) && c.error_mm(f, ws.left) > 0.0) << f;
+      }
+  }
 }
 
 TEST(ModelFill, ExactOnAMirroredFlightWithAOneWingGap) {
