@@ -88,7 +88,8 @@ void add_batch(CLI::App& app, Action& action) {
   sub->add_option("inputs", args->inputs, "capture files, folders or globs")->required();
   sub->add_option("-o,--output", args->out_dir, "output folder (created when missing)")->required();
   sub->add_option("-j,--jobs", args->jobs, "threads (default: every core)")->type_name("N");
-  sub->add_option("--params", args->params, "JSON {\"method\", \"step_m\", \"sg_window\", \"sg_order\"}")
+  sub->add_option("--params", args->params,
+                  "JSON {\"method\", \"step_m\", \"max_gap_frames\", \"sg_window\", \"sg_order\", \"clean\", \"hankel\"}")
       ->type_name("FILE");
   sub->add_flag("--report", args->report, "also write an HTML report per flight");
   sub->add_flag("--force", args->force, "redo files whose outputs are newer than their inputs");

@@ -51,10 +51,8 @@ nlohmann::ordered_json batch_summary_json(const BatchResult& result, const Batch
     if (f.status == BatchStatus::failed) failed.push_back(f.input.string());
     else if (!f.flight.is_null()) flights.push_back(f.flight);
   }
-  const nlohmann::ordered_json parameters = {
-      {"method", options.process.fill.method}, {"step_m", options.process.fill.step_m},
-      {"sg_window", options.process.smooth.window_frames}, {"sg_order", options.process.smooth.order},
-      {"smooth", options.process.smooth_enabled}, {"report", options.report}};
+  nlohmann::ordered_json parameters = parameters_json(options.process);
+  parameters["report"] = options.report;
   return {{"parameters", parameters}, {"n_files", result.files.size()}, {"n_ok", result.n_ok},
           {"n_skipped", result.n_skipped}, {"n_failed", result.n_failed}, {"elapsed_s", result.elapsed_s},
           {"failed", failed}, {"files", files}, {"flights", flights}};

@@ -174,6 +174,18 @@ std::string format_summary(const ProcessResult& result) {
   return out;
 }
 
+nlohmann::json parameters_json(const ProcessOptions& options) {
+  return {{"clean", options.clean_enabled},
+          {"method", options.fill.method},
+          {"step_m", options.fill.step_m},
+          {"max_gap_frames", options.fill.max_gap_frames},
+          {"extrapolate", options.fill.extrapolate},
+          {"hankel", options.fill.hankel},
+          {"smooth", options.smooth_enabled},
+          {"sg_window", options.smooth.window_frames},
+          {"sg_order", options.smooth.order}};
+}
+
 nlohmann::json summary_json(const ProcessResult& result, const ProcessOptions& options) {
   nlohmann::json markers = nlohmann::json::array();
   for (const MarkerSummary& s : result.markers) {
@@ -183,16 +195,7 @@ nlohmann::json summary_json(const ProcessResult& result, const ProcessOptions& o
                        {"still_missing", s.still_missing},
                        {"error_median_mm", error_json(s.error_median_mm)}, {"error_max_mm", error_json(s.error_max_mm)}});
   }
-  const nlohmann::json parameters = {{"clean", options.clean_enabled},
-                                     {"method", options.fill.method},
-                                     {"step_m", options.fill.step_m},
-                                     {"max_gap_frames", options.fill.max_gap_frames},
-                                     {"extrapolate", options.fill.extrapolate},
-                                     {"hankel", options.fill.hankel},
-                                     {"smooth", options.smooth_enabled},
-                                     {"sg_window", options.smooth.window_frames},
-                                     {"sg_order", options.smooth.order}};
-  return {{"parameters", parameters}, {"frames", result.capture.n_frames()}, {"markers", markers},
+  return {{"parameters", parameters_json(options)}, {"frames", result.capture.n_frames()}, {"markers", markers},
           {"notes", result.notes},
           {"clean", result.clean ? clean::report_json(*result.clean, options.clean) : nlohmann::json(nullptr)}};
 }

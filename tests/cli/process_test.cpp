@@ -98,6 +98,22 @@ TEST(CliProcess, NoHankelLeavesOutThePeriodicPredictor) {
   EXPECT_EQ(nlohmann::json::parse(from_params.out)["parameters"]["hankel"], false);
 }
 
+// The Hankel predictor belongs to the papilio fill: turning it off with another method would do
+// nothing, so it is refused, from the flag and from a params file.
+TEST(CliProcess, NoHankelWithAnotherMethodIsAUsageError) {
+  TempDir dir;
+  const std::string in = write_gappy_flight(dir);
+  const CliResult flag = run_papilio({"process", in, "-o", (dir / "a.txt").string(), "--method", "spline", "--no-hankel"});
+  EXPECT_EQ(flag.exit_code, 2);
+  EXPECT_NE(flag.err.find("--no-hankel (params \"hankel\": false) applies to --method papilio only, not 'spline'"),
+            std::string::npos) << flag.err;
+  write_text(dir / "p.json", R"({"method": "paper", "hankel": false})");
+  const CliResult params = run_papilio({"process", in, "-o", (dir / "b.txt").string(), "--params", (dir / "p.json").string()});
+  EXPECT_EQ(params.exit_code, 2);
+  EXPECT_NE(params.err.find("not 'paper'"), std::string::npos) << params.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "a.txt") || std::filesystem::exists(dir / "b.txt"));
+}
+
 TEST(CliProcess, ParamsFileIsReadAndFlagsOverrideIt) {
   TempDir dir;
   const std::string in = write_gappy_flight(dir);

@@ -81,6 +81,11 @@ def test_bad_options_are_usage_errors_with_the_clis_message(cli, gappy, tmp_path
     assert str(raised.value) in done.stderr
     with pytest.raises(papilio.UsageError, match="sg-window"):
         papilio.process(papilio.read(gappy), sg_window=4)
+    with pytest.raises(papilio.UsageError, match="applies to --method papilio only") as raised:
+        papilio.process(papilio.read(gappy), method="spline", hankel=False)
+    done = cli.run("process", gappy, "-o", tmp_path / "o.txt", "--method", "spline", "--no-hankel", check=False)
+    assert done.returncode == 2
+    assert str(raised.value) in done.stderr
 
 
 def test_a_window_longer_than_the_capture_is_a_data_error(flights):

@@ -105,7 +105,11 @@ std::vector<FillMethod> summary_fill_methods();
 // what the clean stage changed.
 std::string format_summary(const ProcessResult& result);
 
-// {"parameters": {...}, "markers": [{"name", "missing_before", "filled": {"spline": n, ...},
+// The settings a run used: {"clean", "method", "step_m", "max_gap_frames", "extrapolate", "hankel",
+// "smooth", "sg_window", "sg_order"}; process and batch summaries carry it.
+nlohmann::json parameters_json(const ProcessOptions& options);
+
+// {"parameters": parameters_json(options), "markers": [{"name", "missing_before", "filled": {"spline": n, ...},
 // "still_missing", "error_median_mm", "error_max_mm" (null when none)}], "notes": [...],
 // "clean": clean::report_json(...) or null with --no-clean}.
 nlohmann::json summary_json(const ProcessResult& result, const ProcessOptions& options);

@@ -75,6 +75,22 @@ TEST(Batch, WritesSummaryJsonAndCsvWithEveryFile) {
   EXPECT_NE(csv.find(",failed,"), std::string::npos);
 }
 
+// The summary records every setting of the run, as process's --json does, and the report flag.
+TEST(Batch, SummaryRecordsTheProcessParameters) {
+  TempDir dir, out;
+  const auto inputs = make_batch_folder(dir, {1});
+  pipeline::BatchOptions options = options_for(out);
+  options.process.fill.hankel = false, options.process.clean_enabled = false, options.process.fill.max_gap_frames = 40;
+  ASSERT_TRUE(pipeline::run_batch(inputs, options));
+  const auto parameters = nlohmann::json::parse(read_text(out / "summary.json"))["parameters"];
+  nlohmann::json expected = pipeline::parameters_json(options.process);
+  expected["report"] = false;
+  EXPECT_EQ(parameters, expected);
+  EXPECT_EQ(parameters["hankel"], false);
+  EXPECT_EQ(parameters["clean"], false);
+  EXPECT_EQ(parameters["max_gap_frames"], 40);
+}
+
 TEST(Batch, ParallelRunGivesTheSameKinematicsAsOneThread) {
   TempDir dir, out1, out4;
   const auto inputs = make_batch_folder(dir, {1, 2, 3, 6});
