@@ -70,10 +70,6 @@ Status FillOptions::validate() const {
   if (find_fill_method(method) == nullptr)
     return usage_error(fmt::format("--method '{}' is not a fill method (known: {})", method, fill_method_names()));
   if (step_m == 0) return usage_error("--step-m must be at least 1 frame");
-  // The Hankel predictor is part of the papilio fill alone: turning it off elsewhere would be a
-  // setting that silently does nothing.
-  if (!hankel && method != "papilio")
-    return usage_error(fmt::format("--no-hankel (params \"hankel\": false) applies to --method papilio only, not '{}'", method));
   if (!(plane_height_mm > 0.0) || !std::isfinite(plane_height_mm))
     return usage_error(fmt::format("plane height h must be a positive number of mm (got {})", plane_height_mm));
   return {};

@@ -51,7 +51,7 @@ nlohmann::ordered_json batch_summary_json(const BatchResult& result, const Batch
     if (f.status == BatchStatus::failed) failed.push_back(f.input.string());
     else if (!f.flight.is_null()) flights.push_back(f.flight);
   }
-  nlohmann::ordered_json parameters = parameters_json(options.process);
+  nlohmann::ordered_json parameters = parameters_json(options.process);  // in its own order
   parameters["report"] = options.report;
   return {{"parameters", parameters}, {"n_files", result.files.size()}, {"n_ok", result.n_ok},
           {"n_skipped", result.n_skipped}, {"n_failed", result.n_failed}, {"elapsed_s", result.elapsed_s},

@@ -41,10 +41,18 @@ Status apply_key(ProcessOptions& options, const std::string& key, const nlohmann
 
 }  // namespace
 
-Status ProcessOptions::validate() const {
+Status ProcessOptions::validate_fields() const {
   if (clean_enabled) PAPILIO_CHECK(clean.validate());
   PAPILIO_CHECK(fill.validate());
   if (smooth_enabled) PAPILIO_CHECK(smooth.validate());
+  return {};
+}
+
+Status ProcessOptions::validate() const {
+  PAPILIO_CHECK(validate_fields());
+  if (fill_enabled && !fill.hankel && fill.method != "papilio")
+    return usage_error(
+        fmt::format("--no-hankel (params \"hankel\": false) applies to --method papilio only, not '{}'", fill.method));
   return {};
 }
 
@@ -54,7 +62,8 @@ Expected<ProcessOptions> parse_params(std::string_view json_text, const std::str
   if (!doc.is_object())
     return bad_data(fmt::format("{}: expected a JSON object with keys {}", source, k_known_keys));
   for (const auto& [key, value] : doc.items()) PAPILIO_CHECK(apply_key(base, key, value, source));
-  if (Status valid = base.validate(); !valid)
+  // Each value on its own: the combinations are checked once flags have overridden the file's.
+  if (Status valid = base.validate_fields(); !valid)
     return usage_error(fmt::format("{}: {}", source, valid.error().message));
   return base;
 }

@@ -174,7 +174,7 @@ std::string format_summary(const ProcessResult& result) {
   return out;
 }
 
-nlohmann::json parameters_json(const ProcessOptions& options) {
+nlohmann::ordered_json parameters_json(const ProcessOptions& options) {
   return {{"clean", options.clean_enabled},
           {"method", options.fill.method},
           {"step_m", options.fill.step_m},

@@ -112,6 +112,11 @@ TEST(CliProcess, NoHankelWithAnotherMethodIsAUsageError) {
   EXPECT_EQ(params.exit_code, 2);
   EXPECT_NE(params.err.find("not 'paper'"), std::string::npos) << params.err;
   EXPECT_FALSE(std::filesystem::exists(dir / "a.txt") || std::filesystem::exists(dir / "b.txt"));
+  // Flags override the file before the combination is checked; without a fill there is nothing to refuse.
+  EXPECT_EQ(run_papilio({"process", in, "-o", (dir / "c.txt").string(), "--params", (dir / "p.json").string(),
+                         "--method", "papilio"}).exit_code, 0);
+  EXPECT_EQ(run_papilio({"process", in, "-o", (dir / "d.txt").string(), "--method", "spline", "--no-hankel", "--no-fill"})
+                .exit_code, 0);
 }
 
 TEST(CliProcess, ParamsFileIsReadAndFlagsOverrideIt) {

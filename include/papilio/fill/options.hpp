@@ -17,8 +17,7 @@ struct FillOptions {
   bool hankel = true;             // method papilio: blend in the periodic low-rank predictor
                                   // (hankel_predictor.hpp), most of the fill's time on a short
                                   // capture: 0.94 of 1.0 s on 400 frames (CLI --no-hankel clears it)
-  // Fails (usage) naming the CLI option: unknown method (listing the known ones), m = 0, h <= 0,
-  // hankel off with a method other than papilio.
+  // Fails (usage) naming the CLI option: unknown method (listing the known ones), m = 0, h <= 0.
   Status validate() const;
 };
 

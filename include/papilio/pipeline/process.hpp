@@ -31,12 +31,16 @@ struct ProcessOptions {
   // several captures side by side itself. Never changes the result.
   std::size_t n_threads = 0;
   // Fails (usage) naming the CLI option at fault; clean and smoothing options only when enabled.
+  Status validate_fields() const;
+  // validate_fields, and settings that only make sense together: the Hankel predictor turned off
+  // with a fill method other than papilio is refused (it would change nothing).
   Status validate() const;
 };
 
 // Reads {"method": "paper", "step_m": 8, "sg_window": 19, "sg_order": 13, "clean": true} (every key optional)
 // over `base`. Fails naming the file: io (unreadable), bad_data (not JSON, not an object, a value of
-// the wrong type, an unknown key, which it names), usage (values that fail validate()).
+// the wrong type, an unknown key, which it names), usage (values that fail validate_fields(); the
+// combinations validate() checks are left to the caller, after its flags have overridden the file).
 Expected<ProcessOptions> load_params(const std::filesystem::path& path, ProcessOptions base = {});
 // The same on text already read; `source` names it in messages.
 Expected<ProcessOptions> parse_params(std::string_view json_text, const std::string& source, ProcessOptions base = {});
@@ -107,7 +111,7 @@ std::string format_summary(const ProcessResult& result);
 
 // The settings a run used: {"clean", "method", "step_m", "max_gap_frames", "extrapolate", "hankel",
 // "smooth", "sg_window", "sg_order"}; process and batch summaries carry it.
-nlohmann::json parameters_json(const ProcessOptions& options);
+nlohmann::ordered_json parameters_json(const ProcessOptions& options);
 
 // {"parameters": parameters_json(options), "markers": [{"name", "missing_before", "filled": {"spline": n, ...},
 // "still_missing", "error_median_mm", "error_max_mm" (null when none)}], "notes": [...],

@@ -83,9 +83,8 @@ TEST(Batch, SummaryRecordsTheProcessParameters) {
   options.process.fill.hankel = false, options.process.clean_enabled = false, options.process.fill.max_gap_frames = 40;
   ASSERT_TRUE(pipeline::run_batch(inputs, options));
   const auto parameters = nlohmann::json::parse(read_text(out / "summary.json"))["parameters"];
-  nlohmann::json expected = pipeline::parameters_json(options.process);
-  expected["report"] = false;
-  EXPECT_EQ(parameters, expected);
+  EXPECT_EQ(parameters.size(), 10u);  // process's nine, and the report flag
+  EXPECT_EQ(parameters["report"], false);
   EXPECT_EQ(parameters["hankel"], false);
   EXPECT_EQ(parameters["clean"], false);
   EXPECT_EQ(parameters["max_gap_frames"], 40);
