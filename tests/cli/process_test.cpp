@@ -66,6 +66,34 @@ TEST(CliProcess, ExtrapolateFillsTheEndGaps) {
 
 // A 0.8 s synthetic capture (four wingbeats) is long enough for the Hankel predictor: --no-hankel
 // changes the filled samples only (unsmoothed, the measured ones are equal) and says so in the summary.
+// The fill near frames whose thorax is filled, where the mirror reads its roll curve at known
+// wing frames: pinned to the fill of 0f396f2, which built the curve through every roll sample of
+// each span (the fill now builds it only around the frames that read it; the two agree within
+// 3e-8 mm here, and leaving those frames out of the window moves the sums below by 6.4 mm and
+// 1.3e4 mm^2). Re-pin only when the fill's predictions are meant to change.
+TEST(CliProcess, FillNearAFilledThoraxMatchesItsPinnedValues) {
+  TempDir dir;
+  const std::string in = (dir / "flight.txt").string(), out = (dir / "out.txt").string();
+  ASSERT_EQ(run_papilio({"synth", "-o", in, "--duration-s", "4", "--seed", "4"}).exit_code, 0);
+  const CliResult r = run_papilio({"process", in, "-o", out, "--exact", "--no-hankel", "--no-clean", "--no-smooth"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto read = io::read_capture(out);
+  ASSERT_TRUE(read) << read.error().message;
+  std::size_t n = 0, thorax_filled = 0;
+  double sum_mm = 0, sum_sq_mm2 = 0;
+  for (std::size_t f = 0; f < read->n_frames(); ++f) {
+    thorax_filled += read->fill(f, 0) != FillMethod::measured;
+    for (std::size_t m : {1, 2}) {
+      if (read->fill(f, m) != FillMethod::model) continue;
+      ++n, sum_mm += read->position(f, m).sum(), sum_sq_mm2 += read->position(f, m).squaredNorm();
+    }
+  }
+  EXPECT_GT(thorax_filled, 0u);
+  EXPECT_EQ(n, 1669u);
+  EXPECT_NEAR(sum_mm, -2958228.1705, 1e-3);
+  EXPECT_NEAR(sum_sq_mm2, 7023855951.329, 0.05);
+}
+
 TEST(CliProcess, NoHankelLeavesOutThePeriodicPredictor) {
   TempDir dir;
   const std::string in = (dir / "flight.tsv").string();

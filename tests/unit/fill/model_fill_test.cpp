@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <functional>
+#include <map>
 #include <numbers>
 #include <optional>
 #include <ostream>
@@ -85,11 +86,15 @@ TEST(ModelFill, NeverChangesAMeasuredSampleAndEstimatesEveryFilledOne) {
     }
 }
 
-// Two 3-frame gaps (one wing, then both) give the cross-check 24 hidden samples at most, fewer
-// than the calibration fits on: every filled sample still gets an estimate, the synthetic-flight
-// model's (computed only on this path), and a note says so. The same with one predictor alone,
-// where the calibration is not run at all.
+// Two 3-frame gaps (one wing, then both): every cross-check window scores fewer samples than the
+// calibration needs (5 per window), so it cannot be fitted; every filled sample still gets an
+// estimate, the synthetic-flight model's (computed only on this path), and a note says so. The same with one predictor alone,
+// where the calibration is not run at all. The estimates of the default fill are pinned to the
+// values the fill gave when it computed them for every run (0f396f2): the one-wing run's from the
+// mirror residual, the both-wing run's from thorax + residual.
 TEST(ModelFill, WithTooFewWindowsTheEstimateComesFromTheSyntheticModel) {
+  const std::map<std::size_t, double> pinned_mm = {{100, 0.598749757}, {101, 0.670906961}, {102, 0.598749757},
+                                                   {200, 1.0393647},   {201, 1.19455159},  {202, 0.962822855}};
   for (const std::optional<WingPredictor> only : {std::optional<WingPredictor>(), std::optional(WingPredictor::spline)}) {
     Capture c = test::mirrored_flight();
     const WingSet ws = require_wing_set(c).value();
@@ -105,6 +110,7 @@ TEST(ModelFill, WithTooFewWindowsTheEstimateComesFromTheSyntheticModel) {
       for (std::size_t f = first; f < first + 3; ++f) {
         EXPECT_EQ(c.fill(f, ws.left), FillMethod::model) << f;
         EXPECT_TRUE(std::isfinite(c.error_mm(f, ws.left)) && c.error_mm(f, ws.left) > 0.0) << f;
+        if (!only) EXPECT_NEAR(c.error_mm(f, ws.left), pinned_mm.at(f), 1e-6 * pinned_mm.at(f)) << f;
       }
   }
 }
