@@ -146,7 +146,9 @@ void inject_swaps(Injector& in, const FaultOptions& o, FaultLog& log) {
 
 Vector3d random_offset(Injector& in, const FaultOptions& o) {
   std::normal_distribution<double> normal;
-  Vector3d d(normal(in.rng), normal(in.rng), normal(in.rng));
+  // One by one, z first: a call's argument order is unspecified (g++ evaluated these right to left).
+  const double z = normal(in.rng), y = normal(in.rng), x = normal(in.rng);
+  const Vector3d d(x, y, z);
   const double length = std::uniform_real_distribution<double>(o.min_spike_mm, o.max_spike_mm)(in.rng);
   return d.normalized() * length;
 }

@@ -75,7 +75,10 @@ Capture make_observed(const SynthOptions& o, const Capture& truth, const std::ve
   for (std::size_t m = 0; m < truth.n_markers(); ++m)
     for (std::size_t i = 0; i < truth.n_frames(); ++i) {
       // Drawn for every sample, hidden or not, so the noise does not depend on the dropouts.
-      const Eigen::Vector3d e(noise(rng), noise(rng), noise(rng));
+      // Drawn one by one, z first: the order of a call's arguments is unspecified (g++, which
+      // made every published figure, draws them right to left; clang left to right).
+      const double z = noise(rng), y = noise(rng), x = noise(rng);
+      const Eigen::Vector3d e(x, y, z);
       if (mask[m][i]) observed.clear(i, m);
       else observed.set_position(i, m, truth.position(i, m) + o.noise_mm * e, FillMethod::measured);
     }

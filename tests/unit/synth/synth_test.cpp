@@ -36,6 +36,21 @@ TEST(SynthGenerate, SameSeedGivesIdenticalOutput) {
   EXPECT_TRUE(identical(a.truth, b.truth));
 }
 
+// A seed's capture is the same under every compiler: its first frame pinned to g++'s draws. The
+// noise was once drawn inside one constructor call, whose argument order is unspecified, and the
+// clang build made a different capture of the same seed (0.5 mm apart).
+TEST(SynthGenerate, ASeedGivesTheSameCaptureUnderEveryCompiler) {
+  SynthOptions o;
+  o.seed = 4, o.duration_s = 4.0;
+  const SynthResult r = make(o);
+  const double pinned_mm[3][3] = {{232.09358863588477, -196.7610904095385, 289.03889369306205},
+                                  {197.17487227054778, -195.55883303828276, 306.4511371690977},
+                                  {210.3200856750153, -166.93897692137932, 302.4731606679393}};
+  ASSERT_EQ(r.observed.n_markers(), 3u);
+  for (std::size_t m = 0; m < 3; ++m)
+    for (int axis = 0; axis < 3; ++axis) EXPECT_NEAR(r.observed.position(0, m)[axis], pinned_mm[m][axis], 1e-9) << m;
+}
+
 TEST(SynthGenerate, DifferentSeedGivesDifferentOutput) {
   SynthOptions o;
   const SynthResult a = make(o);
