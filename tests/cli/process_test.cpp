@@ -69,12 +69,13 @@ TEST(CliProcess, ExtrapolateFillsTheEndGaps) {
 // The fill near frames whose thorax is filled, where the mirror reads its roll curve at known
 // wing frames: pinned to the fill of 0f396f2, which built the curve through every roll sample of
 // each span (the fill now builds it only around the frames that read it; the two agree within
-// 3e-8 mm here, and leaving those frames out of the window moves the sums below by 6.4 mm and
-// 1.3e4 mm^2). Re-pin only when the fill's predictions are meant to change.
+// 1e-7 mm here, under g++ and clang alike, and leaving those frames out of the window moves the
+// sums below by 0.80 mm and 528 mm^2). The input is a fixed file: synth's noise is not the same
+// under both compilers. Re-pin only when the fill's predictions are meant to change.
 TEST(CliProcess, FillNearAFilledThoraxMatchesItsPinnedValues) {
   TempDir dir;
-  const std::string in = (dir / "flight.txt").string(), out = (dir / "out.txt").string();
-  ASSERT_EQ(run_papilio({"synth", "-o", in, "--duration-s", "4", "--seed", "4"}).exit_code, 0);
+  const std::string in = (std::filesystem::path(PAPILIO_SOURCE_DIR) / "tests/data/fill/thorax_gaps.txt").string();
+  const std::string out = (dir / "out.txt").string();
   const CliResult r = run_papilio({"process", in, "-o", out, "--exact", "--no-hankel", "--no-clean", "--no-smooth"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto read = io::read_capture(out);
@@ -89,9 +90,9 @@ TEST(CliProcess, FillNearAFilledThoraxMatchesItsPinnedValues) {
     }
   }
   EXPECT_GT(thorax_filled, 0u);
-  EXPECT_EQ(n, 1669u);
-  EXPECT_NEAR(sum_mm, -2958228.1705, 1e-3);
-  EXPECT_NEAR(sum_sq_mm2, 7023855951.329, 0.05);
+  EXPECT_EQ(n, 322u);
+  EXPECT_NEAR(sum_mm, -986199.49225, 0.01);
+  EXPECT_NEAR(sum_sq_mm2, 2050215746.930, 1.0);
 }
 
 TEST(CliProcess, NoHankelLeavesOutThePeriodicPredictor) {
