@@ -73,7 +73,7 @@ void score_window(const WingContext& c, const CrossCheckSpec& spec, std::size_t 
     if (hidden && c.has(f, needed)) at.push_back(f);
   }
   if (at.empty()) return;
-  const WingPredictions p = predict_wing(c, span, at, Purpose::cross_check, spec.predictors);
+  const WingPredictions p = predict_wing(c, span, at, Purpose::predict, spec.predictors);
   // Only frames every predictor can predict, so all are compared on the same frames.
   for (std::size_t i = 0; i < at.size(); ++i) {
     bool all_finite = true;

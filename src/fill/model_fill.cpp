@@ -68,7 +68,7 @@ std::vector<Eigen::Vector3d> predict_run(const WingContext& ctx, std::span<const
   }
   const FrameSpan span = run_span(ctx.capture, ctx.wing, frames.front(), frames.back(), ctx.period_frames);
   const PredictorSet asked = config.only ? PredictorSet(spec.predictors | predictor_bit(*config.only)) : spec.predictors;
-  const WingPredictions p = predict_wing(ctx, span, frames, Purpose::cross_check, asked);
+  const WingPredictions p = predict_wing(ctx, span, frames, Purpose::predict, asked);
   std::vector<Eigen::Vector3d> out(frames.size());
   for (std::size_t i = 0; i < frames.size(); ++i) {
     std::array<Eigen::Vector3d, k_n_predictors> values;
@@ -298,7 +298,7 @@ void synthetic_error_estimates(Capture& c, const WingContext& left, const WingCo
     std::vector<std::size_t> frames(g.last - g.first + 1);
     std::iota(frames.begin(), frames.end(), g.first);
     std::vector<ResidualEstimate> est =
-        g.one_wing ? predict_wing(ctx, run_span(c, g.wing, g.first, g.last, ctx.period_frames), frames, Purpose::fill,
+        g.one_wing ? predict_wing(ctx, run_span(c, g.wing, g.first, g.last, ctx.period_frames), frames, Purpose::error_estimate,
                                   predictor_bit(WingPredictor::mirror_residual)).mirror
                    : thorax_residual_run(c, ctx.thorax, g.wing, frames, ctx.period_frames);
     for (std::size_t i = 0; i < frames.size(); ++i) {

@@ -19,6 +19,19 @@ constexpr double k_roll_blend_rad = 0.25;
 
 std::size_t span_size(const FrameSpan& s) { return s.last - s.first + 1; }
 
+// Knots each side of the frames a spline is read at: a knot's influence on a cubic spline decays
+// by ~0.27 per (evenly spaced) knot, 0.27^16 ~ 1e-9 of the data's scale, so farther ones change
+// nothing but the cost (as core's fill_gaps).
+constexpr std::size_t k_window_knots = 16;
+
+// Widens the span offsets [lo, hi] by k_window_knots offsets where `knot` holds on each side, or
+// to the span's ends (0 and n - 1).
+template <class Knot>
+void widen_by_knots(std::size_t& lo, std::size_t& hi, std::size_t n, const Knot& knot) {
+  for (std::size_t k = 0; k < k_window_knots && lo > 0;) k += knot(--lo) ? 1 : 0;
+  for (std::size_t k = 0; k < k_window_knots && hi + 1 < n;) k += knot(++hi) ? 1 : 0;
+}
+
 // Where a mirror of the other wing is defined: the other wing measured, the thorax present, the
 // reference plane defined.
 constexpr std::uint8_t k_mirror_defined = WingContext::k_other_measured | WingContext::k_thorax_present | WingContext::k_plane;
@@ -41,7 +54,6 @@ class RollCurve {
   // (measured: 5e-7 mm at most on the 1 M-frame capture), at a cost that follows them, not the span.
   RollCurve(const WingContext& c, const FrameSpan& s, std::span<const std::size_t> at) {
     if (at.empty()) return;
-    constexpr std::size_t k_window_knots = 16;
     const auto has_roll = [&](std::size_t i) { return s.known[i] && !std::isnan(c.raw_roll_rad[s.first + i]); };
     const auto reads_curve = [&](std::size_t i) {
       return s.known[i] && !has_roll(i) && c.has(s.first + i, k_mirror_defined);
@@ -51,8 +63,7 @@ class RollCurve {
       if (reads_curve(i)) lo = i;
     for (std::size_t i = span_size(s); i-- > hi + 1;)
       if (reads_curve(i)) hi = i;
-    for (std::size_t k = 0; k < k_window_knots && lo > 0;) k += has_roll(--lo) ? 1 : 0;
-    for (std::size_t k = 0; k < k_window_knots && hi + 1 < span_size(s);) k += has_roll(++hi) ? 1 : 0;
+    widen_by_knots(lo, hi, span_size(s), has_roll);
     m_x.reserve(hi + 1 - lo), m_y.reserve(hi + 1 - lo);  // one allocation each, not a growth series
     for (std::size_t i = lo; i <= hi; ++i) {
       if (!has_roll(i)) continue;  // NaN unless thorax and other wing are measured too
@@ -146,9 +157,8 @@ struct ThoraxBase {
   Eigen::Vector3d at(std::size_t f) const { return c.position(f, thorax); }
 };
 
-// The knots that decide a spline at the frames `at`: the span's known frames, 16 each side of `at`
-// (a knot's influence on a cubic spline decays by ~0.27 per knot, 0.27^16 ~ 1e-9 of the data's
-// scale: farther ones change nothing but the cost), and the span's first and last known frames.
+// The knots that decide a spline at the frames `at`: the span's known frames, k_window_knots each
+// side of `at`, and the span's first and last known frames.
 // Empty with fewer than two known frames.
 struct KnotWindow {
   std::vector<std::size_t> frames;
@@ -163,14 +173,8 @@ KnotWindow knot_window(const FrameSpan& s, std::span<const std::size_t> at) {
   while (last_known > first_known && !s.known[last_known - 1]) --last_known;
   if (first_known == n || last_known - 1 == first_known) return w;  // fewer than two knots
   --last_known;
-  constexpr std::size_t k_window_knots = 16;
   std::size_t lo = at.front() - s.first, hi = at.back() - s.first;
-  for (std::size_t k = 0; k < k_window_knots && lo > first_known; ++k)
-    do --lo;
-    while (!s.known[lo]);
-  for (std::size_t k = 0; k < k_window_knots && hi < last_known; ++k)
-    do ++hi;
-    while (!s.known[hi]);
+  widen_by_knots(lo, hi, n, [&](std::size_t i) { return bool(s.known[i]); });
   lo = std::max(lo, first_known), hi = std::min(hi, last_known);
   w.frames.reserve(hi + 1 - lo);
   for (std::size_t i = lo; i <= hi; ++i)
@@ -340,7 +344,7 @@ WingPredictions predict_wing(const WingContext& context, const FrameSpan& span, 
   const RollCurve roll = mirrors ? RollCurve(context, span, at) : RollCurve();
   if (contains(predictors, mirror_residual) || contains(predictors, mirror_periodic)) {
     const MirrorBase mirror{context, span, roll};
-    const LocalScale scale = purpose == Purpose::fill ? LocalScale::compute : LocalScale::skip;
+    const LocalScale scale = purpose == Purpose::error_estimate ? LocalScale::compute : LocalScale::skip;
     out.mirror = residual_at(context.capture, context.wing, span, mirror, at, context.period_frames, scale);
     if (contains(predictors, mirror_residual)) out.value[std::size_t(mirror_residual)] = add_residual(mirror, out.mirror, at, false);
     if (contains(predictors, mirror_periodic)) out.value[std::size_t(mirror_periodic)] = add_residual(mirror, out.mirror, at, true);

@@ -104,12 +104,13 @@ struct FrameSpan {
 
 // Every predictor at the frames `at` (ascending, inside the span, none known): value[p][i] for predictor p at
 // at[i]; `mirror` holds the mirror residual's estimates at at[i] for the error model, whose local
-// scale (which reads the whole span) is computed only for Purpose::fill (NaN for cross_check).
+// scale (which reads the whole span) is computed only for Purpose::error_estimate (NaN for predict:
+// the fill and its cross-check need the values alone).
 struct WingPredictions {
   std::array<std::vector<Eigen::Vector3d>, k_n_predictors> value;
   std::vector<ResidualEstimate> mirror;
 };
-enum class Purpose : bool { cross_check, fill };
+enum class Purpose : bool { predict, error_estimate };
 // Predictors not in `predictors` are NaN; the mirror estimates are computed when mirror_residual
 // or mirror_periodic is asked for.
 WingPredictions predict_wing(const WingContext& context, const FrameSpan& span, std::span<const std::size_t> at,

@@ -110,7 +110,9 @@ TEST(ModelFill, WithTooFewWindowsTheEstimateComesFromTheSyntheticModel) {
       for (std::size_t f = first; f < first + 3; ++f) {
         EXPECT_EQ(c.fill(f, ws.left), FillMethod::model) << f;
         EXPECT_TRUE(std::isfinite(c.error_mm(f, ws.left)) && c.error_mm(f, ws.left) > 0.0) << f;
-        if (!only) EXPECT_NEAR(c.error_mm(f, ws.left), pinned_mm.at(f), 1e-6 * pinned_mm.at(f)) << f;
+        if (!only) {
+          EXPECT_NEAR(c.error_mm(f, ws.left), pinned_mm.at(f), 1e-6 * pinned_mm.at(f)) << f;
+        }
       }
   }
 }
