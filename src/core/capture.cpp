@@ -62,28 +62,8 @@ std::span<const double> Capture::series(std::size_t marker, int axis) const {
   return {m_xyz.data() + (marker * 3 + std::size_t(axis)) * m_n_frames, m_n_frames};
 }
 
-Eigen::Vector3d Capture::position(std::size_t frame, std::size_t marker) const {
-  const double* base = m_xyz.data() + marker * 3 * m_n_frames + frame;
-  return {base[0], base[m_n_frames], base[2 * m_n_frames]};
-}
-
-void Capture::set_position(std::size_t frame, std::size_t marker, const Eigen::Vector3d& p_mm,
-                           FillMethod how, double error_mm) {
-  double* base = m_xyz.data() + marker * 3 * m_n_frames + frame;
-  base[0] = p_mm.x();
-  base[m_n_frames] = p_mm.y();
-  base[2 * m_n_frames] = p_mm.z();
-  m_fill[index(frame, marker)] = how;
-  m_error_mm[index(frame, marker)] = float(error_mm);
-}
-
 void Capture::clear(std::size_t frame, std::size_t marker) {
   set_position(frame, marker, Eigen::Vector3d::Constant(k_nan), FillMethod::missing);
-}
-
-bool Capture::is_missing(std::size_t frame, std::size_t marker) const {
-  const double* base = m_xyz.data() + marker * 3 * m_n_frames + frame;
-  return std::isnan(base[0]) || std::isnan(base[m_n_frames]) || std::isnan(base[2 * m_n_frames]);
 }
 
 void Capture::enable_quality() {

@@ -65,13 +65,28 @@ class Capture {
   std::span<const FillMethod> fill_record() const { return m_fill; }
   std::span<const float> error_record_mm() const { return m_error_mm; }
 
-  Eigen::Vector3d position(std::size_t frame, std::size_t marker) const;
+  // Inline (with is_missing and set_position): the fill and the clean stage read them per sample
+  // in their inner loops.
+  Eigen::Vector3d position(std::size_t frame, std::size_t marker) const {
+    const double* base = m_xyz.data() + marker * 3 * m_n_frames + frame;
+    return {base[0], base[m_n_frames], base[2 * m_n_frames]};
+  }
   // Sets a sample and its fill record; error_mm NaN = not estimated.
   void set_position(std::size_t frame, std::size_t marker, const Eigen::Vector3d& p_mm,
-                    FillMethod how, double error_mm = k_nan);
+                    FillMethod how, double error_mm = k_nan) {
+    double* base = m_xyz.data() + marker * 3 * m_n_frames + frame;
+    base[0] = p_mm.x();
+    base[m_n_frames] = p_mm.y();
+    base[2 * m_n_frames] = p_mm.z();
+    m_fill[index(frame, marker)] = how;
+    m_error_mm[index(frame, marker)] = float(error_mm);
+  }
   // Marks a sample missing (NaN) with fill record `missing`.
   void clear(std::size_t frame, std::size_t marker);
-  bool is_missing(std::size_t frame, std::size_t marker) const;
+  bool is_missing(std::size_t frame, std::size_t marker) const {
+    const double* base = m_xyz.data() + marker * 3 * m_n_frames + frame;
+    return std::isnan(base[0]) || std::isnan(base[m_n_frames]) || std::isnan(base[2 * m_n_frames]);
+  }
 
   FillMethod fill(std::size_t frame, std::size_t marker) const { return m_fill[index(frame, marker)]; }
   void set_fill(std::size_t frame, std::size_t marker, FillMethod how) { m_fill[index(frame, marker)] = how; }
