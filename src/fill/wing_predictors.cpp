@@ -59,10 +59,11 @@ class RollCurve {
       return s.known[i] && !has_roll(i) && c.has(s.first + i, k_mirror_defined);
     };
     std::size_t lo = at.front() - s.first, hi = at.back() - s.first;
+    for (std::size_t i = lo; i <= hi; ++i) m_read_at_known = m_read_at_known || reads_curve(i);
     for (std::size_t i = 0; i < lo; ++i)
-      if (reads_curve(i)) lo = i;
+      if (reads_curve(i)) lo = i, m_read_at_known = true;
     for (std::size_t i = span_size(s); i-- > hi + 1;)
-      if (reads_curve(i)) hi = i;
+      if (reads_curve(i)) hi = i, m_read_at_known = true;
     widen_by_knots(lo, hi, span_size(s), has_roll);
     m_x.reserve(hi + 1 - lo), m_y.reserve(hi + 1 - lo);  // one allocation each, not a growth series
     for (std::size_t i = lo; i <= hi; ++i) {
@@ -77,6 +78,9 @@ class RollCurve {
     m_cubic = make_cubic_spline(m_x, m_y), m_monotone = make_pchip(m_x, m_y);
   }
   bool empty() const { return m_cubic.empty(); }
+  // Whether a mirror reads the curve at a known frame of the span (one without a measured roll).
+  // If not, a mirror's residual at the known frames does not depend on the interpolant.
+  bool read_at_known_frames() const { return m_read_at_known; }
 
   double at(std::size_t frame) const {
     const double t = std::clamp(double(frame), m_x.front(), m_x.back());
@@ -103,7 +107,14 @@ class RollCurve {
  private:
   std::vector<double> m_x, m_y;
   PiecewiseCubic m_cubic, m_monotone;
+  bool m_read_at_known = false;
 };
+
+// The other wing at `frame` mirrored through the plane of roll phi (rad) about the thorax.
+Eigen::Vector3d mirror_through(const WingContext& c, std::size_t frame, double phi) {
+  const Eigen::Vector3d n = actual_normal(c.planes.axes[frame], c.planes.n_zero[frame], phi);
+  return mirror_point(c.capture.position(frame, c.other), c.capture.position(frame, c.thorax), n);
+}
 
 // The mirror of the other wing through the plane of roll phi: defined where the other wing is
 // measured, the thorax present and the reference plane defined, given a roll curve. At the span's
@@ -120,9 +131,7 @@ struct MirrorBase {
   }
   Eigen::Vector3d at(std::size_t f) const {
     const double measured = s.known[f - s.first] ? c.raw_roll_rad[f] : k_nan;
-    const double phi = !std::isnan(measured) ? measured : two_line ? roll.two_line_at(f) : roll.at(f);
-    const Eigen::Vector3d n = actual_normal(c.planes.axes[f], c.planes.n_zero[f], phi);
-    return mirror_point(c.capture.position(f, c.other), c.capture.position(f, c.thorax), n);
+    return mirror_through(c, f, !std::isnan(measured) ? measured : two_line ? roll.two_line_at(f) : roll.at(f));
   }
 };
 
@@ -238,10 +247,8 @@ std::vector<Eigen::Vector3d> flap_spline_at(const WingContext& c, const FrameSpa
   x.reserve(k.frames.size());
   for (auto& axis : y) axis.reserve(k.frames.size());
   for (std::size_t f : k.frames) {
-    if (!c.has(f, WingContext::k_thorax_present)) continue;
-    const Eigen::Matrix3d r = heading_frame(c.planes.axes[f]);
-    const Eigen::Vector3d q = flap_coordinates(r.transpose() * (c.capture.position(f, c.wing) - c.capture.position(f, c.thorax)));
-    if (!q.allFinite() || !(q[0] > 0.0)) continue;
+    const Eigen::Vector3d& q = c.flap_q[f];  // a knot is a known, so measured, sample
+    if (!q.allFinite()) continue;
     const double flap = y[2].empty() ? q[2] : q[2] + std::round((y[2].back() - q[2]) / (2 * M_PI)) * 2 * M_PI;
     x.push_back(double(f));
     y[0].push_back(q[0]), y[1].push_back(q[1]), y[2].push_back(flap);
@@ -301,7 +308,7 @@ bool is_measured_sample(const Capture& capture, std::size_t frame, std::size_t m
 WingContext::WingContext(const Capture& capture_, const BodyPlanes& planes_, std::size_t thorax_, std::size_t wing_,
                          std::size_t other_, double period_frames_)
     : capture(capture_), planes(planes_), thorax(thorax_), wing(wing_), other(other_), period_frames(period_frames_),
-      flags(capture_.n_frames(), 0), raw_roll_rad(capture_.n_frames(), k_nan) {
+      flags(capture_.n_frames(), 0), raw_roll_rad(capture_.n_frames(), k_nan), flap_q(capture_.n_frames(), k_nan3) {
   parallel_blocks(capture.n_frames(), k_frames_per_block, [&](std::size_t lo, std::size_t hi) {
     for (std::size_t f = lo; f < hi; ++f) {
       std::uint8_t bits = 0;
@@ -314,6 +321,12 @@ WingContext::WingContext(const Capture& capture_, const BodyPlanes& planes_, std
       if (has(f, k_wing_measured | k_other_measured | k_thorax_measured))
         raw_roll_rad[f] = roll_from_wing_vector(planes.axes[f], planes.n_zero[f], capture.position(f, wing),
                                                 capture.position(f, other));
+      if (has(f, k_wing_measured | k_thorax_present)) {
+        const Eigen::Matrix3d r = heading_frame(planes.axes[f]);
+        const Eigen::Vector3d q =
+            flap_coordinates(r.transpose() * (capture.position(f, wing) - capture.position(f, thorax)));
+        if (q.allFinite() && q[0] > 0.0) flap_q[f] = q;
+      }
     }
   });
   roll_is_piecewise_linear = piecewise_linear(raw_roll_rad);
@@ -351,8 +364,14 @@ WingPredictions predict_wing(const WingContext& context, const FrameSpan& span, 
   }
   if (contains(predictors, mirror_two_line)) {
     const MirrorBase kinked{context, span, roll, true};
+    // The kinked mirror differs from the blended one only where it reads the roll curve. Unless
+    // that is at a known frame, both residuals agree at every known frame, and so do their
+    // interpolated estimates (which do not depend on the period): the blend's is reused.
+    const bool same_residual = !out.mirror.empty() && !roll.read_at_known_frames();
     out.value[std::size_t(mirror_two_line)] = add_residual(
-        kinked, residual_at(context.capture, context.wing, span, kinked, at, k_nan, LocalScale::skip), at, false);
+        kinked,
+        same_residual ? out.mirror : residual_at(context.capture, context.wing, span, kinked, at, k_nan, LocalScale::skip),
+        at, false);
   }
   if (contains(predictors, spline)) out.value[std::size_t(spline)] = spline_at(context, span, at);
   if (contains(predictors, flap_spline)) out.value[std::size_t(flap_spline)] = flap_spline_at(context, span, at);

@@ -84,6 +84,11 @@ struct WingContext {
   // roll_from_wing_vector (model_fill.hpp) where thorax and both wings are measured, else NaN
   // (rad, not unwrapped).
   std::vector<double> raw_roll_rad;
+  // The wing's flap coordinates about the thorax in the heading frame (radius mm, sweep and flap
+  // rad, not unwrapped) where the wing is measured and the thorax present, else NaN (also where
+  // the radius is not positive): the knots of the flap spline, which every gap's predictions and
+  // cross-check windows read again (an asin and an atan2 each).
+  std::vector<Eigen::Vector3d> flap_q;
   // Most measured roll samples lie on a line with their neighbours (|second difference| < 1e-6
   // rad): the roll is piecewise linear, as in a capture whose wing was made by a mirror fill with
   // the roll interpolated linearly (the released mirrored flights). The cross-check then takes
