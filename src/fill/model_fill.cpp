@@ -18,6 +18,8 @@
 #include <papilio/fill/spline_fill.hpp>
 #include <papilio/fill/symmetric.hpp>
 
+#include "fill/run_plan.hpp"
+
 namespace papilio::fill {
 namespace {
 
@@ -91,23 +93,6 @@ std::vector<Eigen::Vector3d> fill_run(const WingContext& ctx, const WingContext*
 // it is not null.
 using RunFill = std::function<std::vector<Eigen::Vector3d>(std::span<const std::size_t>, std::vector<HiddenSample>*)>;
 
-// How the runs of a capture are cross-checked, and what the fill keeps of each run's cross-check:
-// its errors (for the error estimate; the samples themselves for at most about
-// k_calibration_runs runs of a capture) and, when the Hankel predictor will run, the hidden samples.
-struct RunPlan {
-  bool keep_hidden = false;
-  std::size_t sample_every = 1;  // keep the calibration samples of every n-th run
-  bool many_runs = false;        // more than k_many_runs runs: the cheaper cross-check below
-  std::size_t n_windows() const { return many_runs ? 2 : k_n_windows; }
-  // Whether the one-wing cross-checks scale the own-wing interpolants (gap_select.hpp).
-  bool phase_factor() const { return !many_runs; }
-};
-constexpr std::size_t k_calibration_runs = 4000;
-// Above this many gaps (both wings), each hides only its nearest pair of windows and the one-wing
-// gaps leave out the phase factor: a long capture's cross-check then costs half, and its many gaps
-// still give the error model plenty of samples (docs/performance.md; the phase factor alone cost a
-// 1 M-frame capture 19% of its fill time, 0.45 s).
-constexpr std::size_t k_many_runs = 1000;
 // A both-wing gap of at least this many wingbeats also weighs the neighbouring wingbeats
 // (template_beat) in its cross-check: across half a stroke or more the spline cannot follow the
 // flap, a neighbouring beat can. Measured on the shared flights, seeds 1-20 and 41-60: both-wings-long
@@ -116,12 +101,6 @@ constexpr std::size_t k_many_runs = 1000;
 // It costs flight 3 (13.5 Hz, 2.5 wingbeats): 0.87-0.97 -> 0.94-1.07 x the spline over seeds 1-100.
 constexpr double k_template_min_beats = 0.6;
 
-RunPlan plan_runs(const Capture& c, const WingSet& ws, bool keep_hidden) {
-  std::size_t runs = 0;  // runs of missing wing samples
-  for (std::size_t wing : {ws.left, ws.right})
-    for (std::size_t f = 0; f < c.n_frames(); ++f) runs += c.is_missing(f, wing) && (f == 0 || !c.is_missing(f - 1, wing));
-  return {keep_hidden, std::max<std::size_t>(1, runs / k_calibration_runs), runs > k_many_runs};
-}
 
 // Every run of `wanted` frames of ctx.wing by `fill`: all in parallel (each reads measured
 // samples only), then written (FillMethod::model, no error estimate yet; NaN positions stay
@@ -312,6 +291,13 @@ void synthetic_error_estimates(Capture& c, const WingContext& left, const WingCo
 }
 
 }  // namespace
+
+RunPlan plan_runs(const Capture& c, const WingSet& ws, bool keep_hidden) {
+  std::size_t runs = 0;  // runs of missing wing samples
+  for (std::size_t wing : {ws.left, ws.right})
+    for (std::size_t f = 0; f < c.n_frames(); ++f) runs += c.is_missing(f, wing) && (f == 0 || !c.is_missing(f - 1, wing));
+  return {keep_hidden, std::max<std::size_t>(1, runs / k_calibration_runs), runs > k_many_runs};
+}
 
 double roll_from_wing_vector(const Eigen::Vector3d& axis, const Eigen::Vector3d& n_zero, const Eigen::Vector3d& r_r,
                              const Eigen::Vector3d& r_l) {
