@@ -7,7 +7,8 @@
 //
 // Contract: blocks of k_huge_block_bytes or more come from aligned_alloc(2 MiB) and are advised
 // (a failed madvise only loses the speed-up); smaller ones from malloc. Every block is released with
-// free(), so this pairs with every operator delete, including libstdc++'s own. The library does not do
+// free(), so this pairs with every operator delete this file replaces; the variants it does not
+// (aligned new/delete) come in pairs from the malloc library (tcmalloc in the executable). The library does not do
 // this: replacing operator new is the executable's choice, not its users'. Sanitizer builds keep
 // their own allocator, which checks new/delete pairing.
 #include <cstddef>
@@ -35,7 +36,7 @@
 namespace {
 
 constexpr std::size_t k_huge_page_bytes = std::size_t(2) << 20;
-// Two huge pages: smaller blocks would gain little and pay up to 2 MiB of alignment slack each in
+// One huge page: smaller blocks would gain little and pay up to 2 MiB of alignment slack each in
 // address space (never in resident memory: the slack is not touched).
 constexpr std::size_t k_huge_block_bytes = k_huge_page_bytes;
 

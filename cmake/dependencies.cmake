@@ -30,6 +30,14 @@ if(PAPILIO_BUILD_BENCH)
   find_package(benchmark REQUIRED)
 endif()
 
+# tcmalloc (libgoogle-perftools-dev, through pkg-config): the executable's allocator
+# (app/CMakeLists.txt); sanitizer builds keep their own.
+if(NOT PAPILIO_SANITIZE)
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(TCMALLOC IMPORTED_TARGET libtcmalloc_minimal)
+  papilio_require(TCMALLOC_FOUND libgoogle-perftools-dev)
+endif()
+
 # tinygltf (libtinygltf-dev): the independent glTF reader of the export tests.
 if(PAPILIO_BUILD_TESTS)
   find_package(TinyGLTF REQUIRED)

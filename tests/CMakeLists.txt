@@ -20,11 +20,11 @@ papilio_precompile(papilio_tests <gtest/gtest.h>)
 include(GoogleTest)
 gtest_discover_tests(papilio_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
-# The executable's allocator (app/CMakeLists.txt) is linked: a linker that drops libraries nothing
-# calls by name would lose it without a word. Sanitizer builds keep their own allocator.
+# The executable links its allocator (app/CMakeLists.txt) directly: a change of link flags or
+# targets could lose it without a word. Sanitizer builds keep their own allocator.
 if(NOT PAPILIO_SANITIZE)
   add_test(NAME build.papilio_links_tcmalloc
-           COMMAND sh -c "ldd \"$<TARGET_FILE:papilio>\" | grep -q 'libtcmalloc_minimal\\.so'")
+           COMMAND sh -c "readelf -d \"$<TARGET_FILE:papilio>\" | grep NEEDED | grep -q 'libtcmalloc_minimal\\.so'")
 endif()
 
 # Browser (headless Chromium) and glTF-validator tests of the report stage.

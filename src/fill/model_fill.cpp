@@ -349,8 +349,8 @@ Expected<FillReport> model_fill(Capture& capture, const FillOptions& options, co
   const bool hankel = options.hankel && !config.only;
   const RunPlan plan = plan_runs(capture, ws, hankel && hankel_applicable(capture.n_frames(), period));
   std::vector<GapRecord> records;
-  // Built once: they cache which samples are measured and the measured roll, which the fill's own
-  // writes (filled samples, never measured ones) do not change.
+  // Built once: they cache which samples are measured, the measured roll and the wing's flap
+  // coordinates, which the fill's own writes (filled samples, never measured ones) do not change.
   const WingContext left{capture, planes, ws.thorax, ws.left, ws.right, period};
   const WingContext right{capture, planes, ws.thorax, ws.right, ws.left, period};
   fill_one_wing(capture, left, right, config, plan, records);

@@ -59,8 +59,8 @@ BodyPlanes body_planes(const Capture& capture, std::size_t thorax, const FillOpt
 
 // One wing to predict and the other to mirror. The capture's thorax must be filled already.
 // The constructor reads, once per frame, what every span of every gap asks again (about sixty
-// times per frame on a 500 Hz capture): which samples are measured, and the roll angle of the
-// wing vector. Its measured samples and its thorax must not change while the context is in use
+// times per frame on a 500 Hz capture): which samples are measured, the roll angle of the
+// wing vector and the wing's flap coordinates. Its measured samples and its thorax must not change while the context is in use
 // (the fill writes filled samples only, so one context serves the whole fill).
 struct WingContext {
   WingContext(const Capture& capture, const BodyPlanes& planes, std::size_t thorax, std::size_t wing,
@@ -86,7 +86,7 @@ struct WingContext {
   std::vector<double> raw_roll_rad;
   // The wing's flap coordinates about the thorax in the heading frame (radius mm, sweep and flap
   // rad, not unwrapped) where the wing is measured and the thorax present, else NaN (also where
-  // the radius is not positive): the knots of the flap spline, which every gap's predictions and
+  // the heading is undefined or the radius not positive): the knots of the flap spline, which every gap's predictions and
   // cross-check windows read again (an asin and an atan2 each).
   std::vector<Eigen::Vector3d> flap_q;
   // Most measured roll samples lie on a line with their neighbours (|second difference| < 1e-6

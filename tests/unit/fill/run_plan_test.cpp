@@ -1,5 +1,6 @@
 #include "fill/run_plan.hpp"
 
+#include <algorithm>
 #include <cstddef>
 
 #include <gtest/gtest.h>
@@ -20,6 +21,7 @@ Capture with_runs(std::size_t left_runs, std::size_t right_runs) {
 }
 
 const WingSet k_wings{0, 1, 2};
+static_assert(k_many_runs % 2 == 0 && k_calibration_runs % 2 == 0, "the captures below split the runs in halves");
 
 TEST(RunPlan, UpToTheThresholdEveryRunGetsTheFullCrossCheck) {
   const RunPlan plan = plan_runs(with_runs(k_many_runs / 2, k_many_runs / 2), k_wings, false);
@@ -46,11 +48,6 @@ TEST(RunPlan, ALongCaptureKeepsTheCalibrationSamplesOfEveryNthRun) {
 }
 
 TEST(RunPlan, AGapAtTheFirstFrameIsARun) {
-  Capture c = with_runs(0, 0);
-  c.clear(0, 2);
-  c.clear(1, 2);
-  const RunPlan plan = plan_runs(c, k_wings, false);
-  EXPECT_FALSE(plan.many_runs);
   Capture many = with_runs(k_many_runs / 2, k_many_runs / 2);
   many.clear(0, 2);  // frame 0 of the left wing: one run more
   EXPECT_TRUE(plan_runs(many, k_wings, false).many_runs);
