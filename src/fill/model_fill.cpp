@@ -32,15 +32,25 @@ bool measured(const Capture& c, std::size_t f, std::size_t m) { return is_measur
 // at that reach: PCHIP and the periodic residual by construction, the cubic splines because a
 // knot's influence decays by ~0.27 per knot, so the result equals the whole-capture fit to
 // rounding, at a cost that follows the gaps instead of the capture's length.
-FrameSpan run_span(const Capture& c, std::size_t wing, std::size_t first, std::size_t last, double period) {
+// `measured(f)`: whether the wing's sample at frame f is measured.
+template <class Measured>
+FrameSpan span_around(std::size_t n_frames, std::size_t first, std::size_t last, double period, const Measured& measured) {
   const std::size_t length = last - first + 1;
   const std::size_t reach = 2 * std::max(length, std::isfinite(period) ? std::size_t(period) : std::size_t(50));
   FrameSpan span;
   span.first = first > reach ? first - reach : 0;
-  span.last = std::min(c.n_frames() - 1, last + reach);
+  span.last = std::min(n_frames - 1, last + reach);
   span.known.resize(span.last - span.first + 1);
-  for (std::size_t f = span.first; f <= span.last; ++f) span.known[f - span.first] = measured(c, f, wing);
+  for (std::size_t f = span.first; f <= span.last; ++f) span.known[f - span.first] = measured(f);
   return span;
+}
+FrameSpan run_span(const Capture& c, std::size_t wing, std::size_t first, std::size_t last, double period) {
+  return span_around(c.n_frames(), first, last, period, [&](std::size_t f) { return measured(c, f, wing); });
+}
+// The same from the context's cached flags (the wing's measured samples never change in the fill).
+FrameSpan run_span(const WingContext& ctx, std::size_t first, std::size_t last) {
+  return span_around(ctx.capture.n_frames(), first, last, ctx.period_frames,
+                     [&](std::size_t f) { return ctx.has(f, WingContext::k_wing_measured); });
 }
 
 // [i0, i1] index ranges of the runs of consecutive frames in `frames` (ascending).
@@ -68,7 +78,7 @@ std::vector<Eigen::Vector3d> predict_run(const WingContext& ctx, std::span<const
     w = check.weights;
     if (hidden) *hidden = std::move(check.hidden);
   }
-  const FrameSpan span = run_span(ctx.capture, ctx.wing, frames.front(), frames.back(), ctx.period_frames);
+  const FrameSpan span = run_span(ctx, frames.front(), frames.back());
   const PredictorSet asked = config.only ? PredictorSet(spec.predictors | predictor_bit(*config.only)) : spec.predictors;
   const WingPredictions p = predict_wing(ctx, span, frames, Purpose::predict, asked);
   std::vector<Eigen::Vector3d> out(frames.size());
@@ -277,7 +287,7 @@ void synthetic_error_estimates(Capture& c, const WingContext& left, const WingCo
     std::vector<std::size_t> frames(g.last - g.first + 1);
     std::iota(frames.begin(), frames.end(), g.first);
     std::vector<ResidualEstimate> est =
-        g.one_wing ? predict_wing(ctx, run_span(c, g.wing, g.first, g.last, ctx.period_frames), frames, Purpose::error_estimate,
+        g.one_wing ? predict_wing(ctx, run_span(ctx, g.first, g.last), frames, Purpose::error_estimate,
                                   predictor_bit(WingPredictor::mirror_residual)).mirror
                    : thorax_residual_run(c, ctx.thorax, g.wing, frames, ctx.period_frames);
     for (std::size_t i = 0; i < frames.size(); ++i) {
