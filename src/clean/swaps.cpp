@@ -6,8 +6,6 @@
 
 #include <fmt/format.h>
 
-#include <papilio/core/parallel.hpp>
-
 #include "clean/permutation_viterbi.hpp"
 
 namespace papilio::clean::detail {
@@ -61,21 +59,17 @@ LabelProblem base_problem(const Capture& capture, const std::vector<std::size_t>
 void side_emission(const Capture& capture, const MarkerPair& pair, const BodyFrame& body, LabelProblem& problem) {
   const DistanceModel models[2] = {distance_model(capture, pair.first, body), distance_model(capture, pair.second, body)};
   const std::size_t columns[2] = {pair.first, pair.second};
-  // Each frame's emission reads that frame alone: blocks in parallel, the same result.
-  parallel_blocks(capture.n_frames(), k_frames_per_block, [&](std::size_t lo, std::size_t hi) {
-    for (std::size_t f = lo; f < hi; ++f)
-      for (std::size_t c = 0; c < 2; ++c) {
-        const Vector3d p = capture.position(f, columns[c]);
-        if (!p.allFinite()) continue;
-        const double lateral = body.lateral_mm(f, p), distance = body.distance_mm(f, p);
-        for (std::size_t k = 0; k < 2; ++k) {
-          const double sign = k == 0 ? 1.0 : -1.0;
-          const double side =
-              std::isfinite(lateral) ? std::min(softplus(-sign * lateral / k_side_scale_mm), k_side_cap) : 0.0;
-          problem.emission[f * 4 + k * 2 + c] = float(side + models[k].cost(distance));
-        }
+  for (std::size_t f = 0; f < capture.n_frames(); ++f)
+    for (std::size_t c = 0; c < 2; ++c) {
+      const Vector3d p = capture.position(f, columns[c]);
+      if (!p.allFinite()) continue;
+      const double lateral = body.lateral_mm(f, p), distance = body.distance_mm(f, p);
+      for (std::size_t k = 0; k < 2; ++k) {
+        const double sign = k == 0 ? 1.0 : -1.0;
+        const double side = std::isfinite(lateral) ? std::min(softplus(-sign * lateral / k_side_scale_mm), k_side_cap) : 0.0;
+        problem.emission[f * 4 + k * 2 + c] = float(side + models[k].cost(distance));
       }
-  });
+    }
 }
 
 // Frames where the decoded state is not the identity and a sample changes, as runs for the report.
