@@ -71,7 +71,9 @@ TEST(HankelSsa, KnownEntriesAreReturnedAsGiven) {
   const SsaResult r = ssa_complete(start, known, SsaOptions{});
   for (Eigen::Index c = 0; c < 6; ++c)
     for (Eigen::Index f = 0; f < 300; ++f)
-      if (known(f, c)) ASSERT_EQ(r.series(f, c), start(f, c));
+      if (known(f, c)) {
+        ASSERT_EQ(r.series(f, c), start(f, c));
+      }
 }
 
 TEST(HankelSsa, ALowerRankThanTheSignalsIsNotExact) {
