@@ -1,3 +1,6 @@
+#include <sstream>
+#include <string>
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -52,6 +55,24 @@ TEST(CliProcess, JsonOnStdoutCountsEachFillMethod) {
   EXPECT_EQ(json["markers"][2]["filled"]["symmetry"], 30);
   EXPECT_EQ(json["markers"][2]["still_missing"], 6);  // both wings missing at the start
   EXPECT_TRUE(contains(r.err, "still missing"));       // the table went to stderr
+}
+
+// The stage timings bench/compare.sh reads: one JSON line on stderr, a number of seconds per stage.
+TEST(CliProcess, TimingsPrintEveryStageAsJson) {
+  TempDir dir;
+  const std::string out = (dir / "out.txt").string();
+  const CliResult r = run_papilio({"process", write_gappy_flight(dir), "-o", out, "--timings"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::istringstream lines(r.err);
+  std::string line, json_line;
+  while (std::getline(lines, line))
+    if (line.starts_with("{")) json_line = line;
+  ASSERT_FALSE(json_line.empty()) << r.err;
+  const nlohmann::json timings = nlohmann::json::parse(json_line);
+  for (const char* stage : {"read_s", "clean_s", "fill_s", "smooth_s", "write_s"}) {
+    ASSERT_TRUE(timings.contains(stage) && timings[stage].is_number()) << stage << ": " << timings.dump();
+    EXPECT_GE(timings[stage].get<double>(), 0.0) << stage;
+  }
 }
 
 TEST(CliProcess, ExtrapolateFillsTheEndGaps) {
