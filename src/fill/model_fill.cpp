@@ -79,8 +79,13 @@ std::vector<Eigen::Vector3d> predict_run(const WingContext& ctx, std::span<const
     if (hidden) *hidden = std::move(check.hidden);
   }
   const FrameSpan span = run_span(ctx, frames.front(), frames.back());
-  const PredictorSet asked = config.only ? PredictorSet(spec.predictors | predictor_bit(*config.only)) : spec.predictors;
-  const WingPredictions p = predict_wing(ctx, span, frames, Purpose::predict, asked);
+  // Only the predictors with a weight: weighted_prediction ignores the others' values (a gap with
+  // too few scored frames takes the default alone, about one gap in seven on the 1 M-frame
+  // benchmark capture).
+  PredictorSet weighted = 0;
+  for (std::size_t k = 0; k < k_n_predictors; ++k)
+    if (w.weight[k] > 0) weighted |= predictor_bit(WingPredictor(k));
+  const WingPredictions p = predict_wing(ctx, span, frames, Purpose::predict, weighted);
   std::vector<Eigen::Vector3d> out(frames.size());
   for (std::size_t i = 0; i < frames.size(); ++i) {
     std::array<Eigen::Vector3d, k_n_predictors> values;
