@@ -46,7 +46,8 @@ void bind_process(py::module_& m) {
          std::optional<std::filesystem::path> params, std::size_t threads, std::optional<bool> hankel) {
         pipeline::ProcessOverrides overrides{.method = method, .step_m = step_m, .max_gap_frames = max_gap_frames,
                                              .sg_window = sg_window, .sg_order = sg_order, .n_threads = threads,
-                                             .smooth = smooth, .extrapolate = extrapolate, .clean = std::nullopt,
+                                             .smooth = smooth, .extrapolate = extrapolate, .fill = std::nullopt,
+                                             .clean = std::nullopt,
                                              .clean_options = std::nullopt, .hankel = hankel};
         if (py::isinstance<py::dict>(clean)) {
           overrides.clean_options = clean_options(clean.cast<py::dict>(), "process");
