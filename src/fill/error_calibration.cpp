@@ -11,6 +11,9 @@ constexpr double k_quantile = 0.68;
 // Errors and RMS below this (mm) count as this: an exact fill's error is rounding.
 constexpr double k_floor_mm = 0.01;
 constexpr std::size_t k_min_window_samples = 5;
+// A gap whose windows the cross-check skips (CrossCheckSpec::skip_unscorable: fewer than
+// k_min_scored_frames frames in all of them) must be one this calibration could not use anyway.
+static_assert(k_min_scored_frames <= k_min_window_samples);
 constexpr std::size_t k_min_fit_samples = 20;
 constexpr std::size_t k_max_fit_samples = 5000;
 // The shape exponents tried (the fit picks the one of least pinball loss).

@@ -27,8 +27,6 @@ constexpr double k_phase_floor_mm2 = 0.01;
 constexpr double k_phase_factor_max = 2.0;
 // No rms below this (mm): an exact predictor does not get an infinite weight.
 constexpr double k_rms_floor_mm = 0.01;
-// Fewer scored frames than this: no cross-check, the mirror residual alone.
-constexpr std::size_t k_min_scored_frames = 5;
 
 struct Sums {
   std::array<double, k_n_predictors> squared_mm2{};
@@ -50,6 +48,26 @@ struct Sums {
   }
 };
 
+// The flags a hidden frame needs to be scored.
+std::uint8_t scored_flags(const CrossCheckSpec& spec) {
+  return spec.needs_other_wing ? WingContext::k_wing_measured | WingContext::k_other_measured
+                               : WingContext::k_wing_measured;
+}
+
+// The frames of the windows that could be scored (an upper bound on the scored ones: every
+// predictor must also be finite there), counted up to k_min_scored_frames.
+std::size_t scorable_frames(const WingContext& c, const CrossCheckSpec& spec, std::size_t first, std::size_t last,
+                            std::size_t n_windows) {
+  const long n = long(c.capture.n_frames());
+  const std::array<long, k_n_windows> shifts = window_shifts(first, last);
+  const std::uint8_t needed = scored_flags(spec);
+  std::size_t count = 0;
+  for (std::size_t w = 0; w < n_windows; ++w)
+    for (long f = std::max(0L, long(first) + shifts[w]); f <= std::min(n - 1, long(last) + shifts[w]); ++f)
+      if (c.has(std::size_t(f), needed) && ++count >= k_min_scored_frames) return count;
+  return count;
+}
+
 // Hides [w_first, w_last] (clipped to the capture) and scores every predictor on its measured frames.
 void score_window(const WingContext& c, const CrossCheckSpec& spec, std::size_t g_first, std::size_t g_last,
                   long w_first, long w_last, std::uint8_t window, Sums& sums) {
@@ -64,12 +82,11 @@ void score_window(const WingContext& c, const CrossCheckSpec& spec, std::size_t 
   std::vector<std::size_t> at;
   at.reserve(std::size_t(w_last - w_first + 1));
   span.known.reserve(span.last - span.first + 1);
+  const std::uint8_t needed = scored_flags(spec);
   for (std::size_t f = span.first; f <= span.last; ++f) {
     const bool hidden = long(f) >= w_first && long(f) <= w_last;
     const bool measured = c.has(f, WingContext::k_wing_measured);
     span.known.push_back(measured && !hidden);
-    const std::uint8_t needed = spec.needs_other_wing ? WingContext::k_wing_measured | WingContext::k_other_measured
-                                                      : WingContext::k_wing_measured;
     if (hidden && c.has(f, needed)) at.push_back(f);
   }
   if (at.empty()) return;
@@ -136,8 +153,10 @@ std::array<long, k_n_windows> window_shifts(std::size_t first, std::size_t last)
 
 CrossCheck cross_check(const WingContext& c, std::size_t first, std::size_t last, const CrossCheckSpec& spec,
                        bool keep_hidden) {
-  std::vector<std::pair<HiddenSample, std::array<Eigen::Vector3d, k_n_predictors>>> kept;
   const std::size_t n_windows = std::min(spec.n_windows, k_n_windows);
+  if (spec.skip_unscorable && scorable_frames(c, spec, first, last, n_windows) < k_min_scored_frames)
+    return {weights_from(Sums{}, spec, PhaseSums{}), {}};
+  std::vector<std::pair<HiddenSample, std::array<Eigen::Vector3d, k_n_predictors>>> kept;
   std::array<Sums, k_n_windows> per_window;
   if (keep_hidden) kept.reserve(n_windows * (last - first + 1));
   const std::array<long, k_n_windows> shifts = window_shifts(first, last);

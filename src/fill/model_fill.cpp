@@ -80,8 +80,8 @@ std::vector<Eigen::Vector3d> predict_run(const WingContext& ctx, std::span<const
   }
   const FrameSpan span = run_span(ctx, frames.front(), frames.back());
   // Only the predictors with a weight: weighted_prediction ignores the others' values (a gap with
-  // too few scored frames takes the default alone, about one gap in seven on the 1 M-frame
-  // benchmark capture).
+  // too few scored frames takes the default alone: half the gaps of the 1 M-frame benchmark
+  // capture).
   PredictorSet weighted = 0;
   for (std::size_t k = 0; k < k_n_predictors; ++k)
     if (w.weight[k] > 0) weighted |= predictor_bit(WingPredictor(k));
@@ -99,8 +99,9 @@ std::vector<Eigen::Vector3d> predict_run(const WingContext& ctx, std::span<const
 // (nullptr: none).
 std::vector<Eigen::Vector3d> fill_run(const WingContext& ctx, const WingContext* other_ctx,
                                       std::span<const std::size_t> frames, const ModelFillConfig& config,
-                                      std::size_t n_windows, std::vector<HiddenSample>* hidden) {
-  const CrossCheckSpec spec{k_all_predictors, ctx.default_predictor(), true, n_windows, other_ctx};
+                                      const RunPlan& plan, std::vector<HiddenSample>* hidden) {
+  const CrossCheckSpec spec{k_all_predictors, ctx.default_predictor(), true, plan.n_windows(), other_ctx,
+                            plan.skip_unscorable()};
   return predict_run(ctx, frames, spec, config, hidden);
 }
 
@@ -157,7 +158,7 @@ void fill_one_wing(Capture& c, const WingContext& ctx, const WingContext& other_
   for (std::size_t f = 0; f < c.n_frames(); ++f)
     if (c.is_missing(f, wing) && measured(c, f, other) && !c.is_missing(f, thorax)) wanted.push_back(f);
   fill_runs(c, ctx, wanted, plan, true, records, [&](std::span<const std::size_t> frames, std::vector<HiddenSample>* hidden) {
-    return fill_run(ctx, plan.phase_factor() ? &other_ctx : nullptr, frames, config, plan.n_windows(), hidden);
+    return fill_run(ctx, plan.phase_factor() ? &other_ctx : nullptr, frames, config, plan, hidden);
   });
 }
 
@@ -187,7 +188,7 @@ void fill_both_missing(Capture& c, const WingContext& ctx, const ModelFillConfig
     PredictorSet set = k_own_wing_predictors;
     if (std::isfinite(period) && double(frames.back() - frames.front() + 1) >= k_template_min_beats * period)
       set |= predictor_bit(WingPredictor::template_beat);
-    const CrossCheckSpec spec{set, WingPredictor::flap_spline, false, plan.n_windows()};
+    const CrossCheckSpec spec{set, WingPredictor::flap_spline, false, plan.n_windows(), nullptr, plan.skip_unscorable()};
     const ModelFillConfig own = config.only && contains(set, *config.only) ? config : ModelFillConfig{};
     return predict_run(ctx, frames, spec, own, hidden);
   });

@@ -19,6 +19,9 @@ struct RunPlan {
   std::size_t n_windows() const { return many_runs ? 2 : k_n_windows; }
   // Whether the one-wing cross-checks scale the own-wing interpolants (gap_select.hpp).
   bool phase_factor() const { return !many_runs; }
+  // Whether a run whose windows cannot be scored skips their predictions
+  // (CrossCheckSpec::skip_unscorable): only the Hankel predictor would read their hidden samples.
+  bool skip_unscorable() const { return !keep_hidden; }
 };
 inline constexpr std::size_t k_calibration_runs = 4000;
 // Above this many gaps (both wings), each hides only its nearest pair of windows and the one-wing

@@ -20,7 +20,7 @@ namespace papilio::fill {
 struct GapWeights {
   std::array<double, k_n_predictors> weight{};  // sum 1; the mirror residual alone when nothing was scored
   std::array<double, k_n_predictors> rms_mm{};  // cross-check RMS error (mm), NaN when not scored
-  std::size_t n_scored = 0;                     // hidden frames scored
+  std::size_t n_scored = 0;                     // hidden frames scored (0 when skipped: skip_unscorable)
 };
 
 // Which predictors a gap's cross-check weighs, and what it scores.
@@ -39,7 +39,16 @@ struct CrossCheckSpec {
   // (MSE_other at the gap + 0.01 mm^2) / (MSE_other at the windows + 0.01 mm^2), kept within
   // [1/2, 2]. nullptr: no factor.
   const WingContext* other_wing = nullptr;
+  // When the windows hold fewer than k_min_scored_frames frames that could be scored (the wing,
+  // and the other wing as needs_other_wing says, measured), predict nothing there: the default
+  // alone, no hidden samples, n_scored 0. For a caller that has no use for the hidden samples of
+  // such a gap: the error model cannot use them (no window reaches k_min_window_samples), the
+  // Hankel predictor's cross-check does. Without it they are predicted and kept as any others.
+  bool skip_unscorable = false;
 };
+
+// Fewer scored frames than this: no cross-check, the default predictor alone.
+inline constexpr std::size_t k_min_scored_frames = 5;
 
 // The predictors the phase factor applies to: they read the wing's own samples only, so what the
 // gap's phase does to them on the other wing is what it does on this one. (The mirrors read the

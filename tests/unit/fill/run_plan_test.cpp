@@ -47,6 +47,14 @@ TEST(RunPlan, ALongCaptureKeepsTheCalibrationSamplesOfEveryNthRun) {
             3u);
 }
 
+// A run whose windows cannot be scored skips their predictions unless the Hankel predictor, which
+// reads every hidden sample, will run.
+TEST(RunPlan, UnscorableWindowsAreSkippedOnlyWithoutTheHankelPredictor) {
+  const Capture c = with_runs(4, 4);
+  EXPECT_TRUE(plan_runs(c, k_wings, false).skip_unscorable());
+  EXPECT_FALSE(plan_runs(c, k_wings, true).skip_unscorable());
+}
+
 TEST(RunPlan, AGapAtTheFirstFrameIsARun) {
   Capture many = with_runs(k_many_runs / 2, k_many_runs / 2);
   many.clear(0, 2);  // frame 0 of the left wing: one run more
