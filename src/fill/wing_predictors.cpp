@@ -358,7 +358,11 @@ WingPredictions predict_wing(const WingContext& context, const FrameSpan& span, 
   if (contains(predictors, mirror_residual) || contains(predictors, mirror_periodic)) {
     const MirrorBase mirror{context, span, roll};
     const LocalScale scale = purpose == Purpose::error_estimate ? LocalScale::compute : LocalScale::skip;
-    out.mirror = residual_at(context.capture, context.wing, span, mirror, at, context.period_frames, scale);
+    // The periodic estimate only where it is read: by mirror_periodic, or by the error estimate.
+    // The interpolated one does not depend on the period.
+    const bool periodic = contains(predictors, mirror_periodic) || purpose == Purpose::error_estimate;
+    out.mirror = residual_at(context.capture, context.wing, span, mirror, at, periodic ? context.period_frames : k_nan,
+                             scale);
     if (contains(predictors, mirror_residual)) out.value[std::size_t(mirror_residual)] = add_residual(mirror, out.mirror, at, false);
     if (contains(predictors, mirror_periodic)) out.value[std::size_t(mirror_periodic)] = add_residual(mirror, out.mirror, at, true);
   }
