@@ -25,12 +25,15 @@ void record_parameters(Capture& capture, const ProcessOptions& options) {
   capture.metadata["sg_order"] = std::to_string(options.smooth.order);
 }
 
+// Median and max by selection, not a sort (a 1 M-frame wing has ~400 k estimates).
 void summarize_errors(std::vector<double> errors, MarkerSummary& s) {
   if (errors.empty()) return;
-  std::sort(errors.begin(), errors.end());
   const std::size_t h = errors.size() / 2;
-  s.error_median_mm = errors.size() % 2 ? errors[h] : 0.5 * (errors[h - 1] + errors[h]);
-  s.error_max_mm = errors.back();
+  const auto middle = errors.begin() + std::ptrdiff_t(h);
+  std::nth_element(errors.begin(), middle, errors.end());
+  // With an even count the other middle value is the largest of the lower half.
+  s.error_median_mm = errors.size() % 2 ? *middle : 0.5 * (*std::max_element(errors.begin(), middle) + *middle);
+  s.error_max_mm = *std::max_element(middle, errors.end());
 }
 
 // From the fill record alone: a sample not measured was missing before the fill (so process
