@@ -18,7 +18,7 @@
 namespace papilio::fill {
 
 struct GapWeights {
-  std::array<double, k_n_predictors> weight{};  // sum 1; the mirror residual alone when nothing was scored
+  std::array<double, k_n_predictors> weight{};  // sum 1; the default predictor alone when too little was scored
   std::array<double, k_n_predictors> rms_mm{};  // cross-check RMS error (mm), NaN when not scored
   std::size_t n_scored = 0;                     // hidden frames scored (0 when skipped: skip_unscorable)
 };
