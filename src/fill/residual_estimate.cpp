@@ -11,6 +11,8 @@
 #include <papilio/core/capture.hpp>
 #include <papilio/core/spline.hpp>
 
+#include <Eigen/Cholesky>
+
 namespace papilio::fill {
 namespace {
 
@@ -82,8 +84,102 @@ struct Interpolants {
   double first = 0, last = 0;
 };
 
-// PCHIP through the known frames in [lo, hi] (frame indices of the series).
-Interpolants build_interpolants(const ResidualSeries& s, std::size_t lo, std::size_t hi) {
+// A line plus the first k_harmonics harmonics of the wingbeat, fitted to d by least squares over
+// the known frames within k_harmonic_reach_beats of a run (estimate_residual's contract).
+constexpr int k_harmonics = 2;
+constexpr int k_harmonic_terms = 2 + 2 * k_harmonics;
+constexpr double k_harmonic_reach_beats = 1.0;
+constexpr double k_harmonic_max_run_beats = 0.5;
+constexpr double k_harmonic_min_explained = 0.9;
+// Across fewer frames the fit's swing and PCHIP's differ by little, and skipping them saves most
+// of the fits on a capture of many short gaps.
+constexpr std::size_t k_harmonic_min_run_frames = 5;
+// Every second frame enters the fit: at 25 or more frames a wingbeat, plenty for six terms, at
+// half the cost (each frame read is a mirror of the other wing).
+constexpr std::size_t k_harmonic_stride = 2;
+// Ridge on the normal equations, relative to the number of frames (the basis is O(1)): keeps the
+// fit defined when the known frames cover few phases of the stroke.
+constexpr double k_harmonic_ridge = 1e-3;
+
+class HarmonicFit {
+ public:
+  HarmonicFit() = default;
+  // Chosen on the benchmarks (docs/algorithms.md): two harmonics, not one (synthetic strong `phase`
+  // 2.17 mm with one, 1.68 with two, 2.19 without); runs up to half a wingbeat, 90% explained
+  // (longer runs or 80% made shared flight 9 worse under random30).
+  HarmonicFit(const ResidualSeries& s, std::size_t front, std::size_t back, double period) {
+    const std::size_t run_frames = back - front + 1;
+    if (!(period >= 4.0) || run_frames < k_harmonic_min_run_frames ||
+        double(run_frames) > k_harmonic_max_run_beats * period)
+      return;
+    m_omega = 2.0 * M_PI / period, m_center = 0.5 * double(front + back), m_scale = period;
+    const double reach = k_harmonic_reach_beats * period;
+    const auto lo = std::size_t(std::max(0.0, double(front) - reach));
+    const auto hi = std::min(s.size() - 1, std::size_t(double(back) + reach));
+    Normal normal = Normal::Zero();
+    Coefficients rhs = Coefficients::Zero();
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    double sum_sq = 0.0;
+    std::size_t n = 0;
+    // cos and sin of w (f - centre) by rotation from frame to frame (~1e-14 after a wingbeat's
+    // steps), not a cos and sin per frame.
+    const double step_c = std::cos(k_harmonic_stride * m_omega), step_s = std::sin(k_harmonic_stride * m_omega);
+    double c = std::cos(m_omega * (double(lo) - m_center)), sn = std::sin(m_omega * (double(lo) - m_center));
+    for (std::size_t f = lo; f <= hi; f += k_harmonic_stride) {
+      if (s.known(f)) {
+        const Basis b = basis(double(f), c, sn);
+        const Eigen::Vector3d& d = s.d(f);
+        normal.selfadjointView<Eigen::Lower>().rankUpdate(b);
+        rhs.noalias() += b * d.transpose();
+        sum += d, sum_sq += d.squaredNorm(), ++n;
+      }
+      const double next_c = c * step_c - sn * step_s;
+      sn = sn * step_c + c * step_s, c = next_c;
+    }
+    // Enough frames for the six terms, and known on at least a quarter of the reach.
+    if (n < std::size_t(3 * k_harmonic_terms) || double(n * k_harmonic_stride) < 0.5 * period) return;
+    const double variance_sum = sum_sq - sum.squaredNorm() / double(n);  // about the mean, mm^2
+    if (!(variance_sum > 0.0)) return;  // a constant residual (an exact mirror): nothing to follow
+    normal.triangularView<Eigen::StrictlyUpper>() = normal.transpose();
+    Normal ridged = normal;
+    ridged.diagonal().array() += k_harmonic_ridge * double(n);
+    m_coef = ridged.ldlt().solve(rhs);
+    if (!m_coef.allFinite()) return;
+    // sum |d - C'b|^2 = sum |d|^2 - 2 tr(C' rhs) + tr(C' N C), from the sums already taken.
+    const double unexplained = sum_sq - 2.0 * (m_coef.cwiseProduct(rhs)).sum() + (m_coef.cwiseProduct(normal * m_coef)).sum();
+    m_ok = unexplained <= (1.0 - k_harmonic_min_explained) * variance_sum;
+  }
+  bool empty() const { return !m_ok; }
+  Eigen::Vector3d at(double frame) const {
+    const double t = frame - m_center;
+    return m_coef.transpose() * basis(frame, std::cos(m_omega * t), std::sin(m_omega * t));
+  }
+
+ private:
+  using Basis = Eigen::Matrix<double, k_harmonic_terms, 1>;
+  using Normal = Eigen::Matrix<double, k_harmonic_terms, k_harmonic_terms>;
+  using Coefficients = Eigen::Matrix<double, k_harmonic_terms, 3>;
+  // (1, t / period, cos w t, sin w t, cos 2w t, sin 2w t, ...), t = frame - centre, from cos w t
+  // and sin w t.
+  Basis basis(double frame, double c1, double s1) const {
+    Basis b;
+    b[0] = 1.0, b[1] = (frame - m_center) / m_scale;
+    double c = c1, sn = s1;
+    for (int h = 1; h <= k_harmonics; ++h) {
+      b[2 * h] = c, b[2 * h + 1] = sn;
+      const double next_c = c * c1 - sn * s1;  // cos and sin of (h + 1) w t
+      sn = sn * c1 + c * s1, c = next_c;
+    }
+    return b;
+  }
+  Coefficients m_coef = Coefficients::Zero();
+  double m_omega = 0.0, m_center = 0.0, m_scale = 1.0;
+  bool m_ok = false;
+};
+
+// PCHIP through the known frames in [lo, hi] (frame indices of the series), of d minus `fit`
+// when there is one.
+Interpolants build_interpolants(const ResidualSeries& s, std::size_t lo, std::size_t hi, const HarmonicFit& fit) {
   std::vector<double> x;
   std::array<std::vector<double>, 3> y;
   const std::size_t most = std::min(hi + 1, s.size()) - std::min(lo, s.size());
@@ -92,7 +188,8 @@ Interpolants build_interpolants(const ResidualSeries& s, std::size_t lo, std::si
   for (std::size_t f = lo; f <= hi && f < s.size(); ++f) {
     if (!s.known(f)) continue;
     x.push_back(double(f));
-    for (int a = 0; a < 3; ++a) y[a].push_back(s.d(f)[a]);
+    const Eigen::Vector3d d = fit.empty() ? s.d(f) : Eigen::Vector3d(s.d(f) - fit.at(double(f)));
+    for (int a = 0; a < 3; ++a) y[a].push_back(d[a]);
   }
   Interpolants in;
   if (x.empty()) return in;
@@ -243,20 +340,26 @@ double estimated_error_mm(const ResidualEstimate& e, double period_frames) {
 }
 
 std::vector<ResidualEstimate> estimate_residual(const ResidualSeries& series, const std::vector<std::size_t>& wanted,
-                                                double period_frames, LocalScale scale) {
+                                                const ResidualOptions& options) {
   assert(std::is_sorted(wanted.begin(), wanted.end()));
+  const double period_frames = options.period_frames;
+  const bool has_period = std::isfinite(period_frames) && period_frames >= 4.0;
   const KnownNeighbours kn = known_neighbours(series, wanted);
   Interpolants in;
+  HarmonicFit fit;
   if (!wanted.empty()) {
+    if (options.harmonics) fit = HarmonicFit(series, wanted.front(), wanted.back(), period_frames);  // checks the period
     const auto [lo, hi] = knot_window(series, wanted.front(), wanted.back());
-    in = build_interpolants(series, lo, hi);
+    in = build_interpolants(series, lo, hi, fit);
   }
   std::optional<KnownSums> sums;
-  if (scale == LocalScale::compute) sums.emplace(series);
-  const bool periodic_on = std::isfinite(period_frames) && period_frames >= 4.0;
+  if (options.scale == LocalScale::compute) sums.emplace(series);
+  const bool periodic_on = options.periodic && has_period;
   EdgeMismatch edges(series, period_frames);
   std::vector<ResidualEstimate> out(wanted.size());
-  const std::vector<Eigen::Vector3d> interpolated = interpolate(in, wanted);
+  std::vector<Eigen::Vector3d> interpolated = interpolate(in, wanted);
+  if (!fit.empty())
+    for (std::size_t i = 0; i < wanted.size(); ++i) interpolated[i] += fit.at(double(wanted[i]));
   for (std::size_t i = 0; i < wanted.size(); ++i) {
     const std::size_t f = wanted[i];
     ResidualEstimate& e = out[i];

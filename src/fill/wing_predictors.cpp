@@ -139,7 +139,7 @@ struct MirrorBase {
 // defined; the base (MirrorBase or ThoraxBase) is computed only at the frames the estimate reads.
 template <class Base>
 std::vector<ResidualEstimate> residual_at(const Capture& c, std::size_t wing, const FrameSpan& s, const Base& base,
-                                          std::span<const std::size_t> at, double period_frames, LocalScale scale) {
+                                          std::span<const std::size_t> at, const ResidualOptions& options) {
   std::vector<bool> known(span_size(s), false);
   for (std::size_t i = 0; i < span_size(s); ++i) known[i] = s.known[i] && base.defined(s.first + i);
   // One pointer captured, so std::function keeps the callable inline instead of allocating it.
@@ -155,7 +155,7 @@ std::vector<ResidualEstimate> residual_at(const Capture& c, std::size_t wing, co
   });
   std::vector<std::size_t> local(at.size());
   for (std::size_t i = 0; i < at.size(); ++i) local[i] = at[i] - s.first;
-  return estimate_residual(r, local, period_frames, scale);
+  return estimate_residual(r, local, options);
 }
 
 // The thorax as the base: the template of the wing's neighbouring wingbeats.
@@ -344,7 +344,8 @@ BodyPlanes body_planes(const Capture& capture, std::size_t thorax, const FillOpt
 std::vector<ResidualEstimate> thorax_residual_at(const Capture& capture, std::size_t thorax, std::size_t wing,
                                                 const FrameSpan& span, std::span<const std::size_t> at,
                                                 double period_frames, LocalScale scale) {
-  return residual_at(capture, wing, span, ThoraxBase{capture, thorax}, at, period_frames, scale);
+  return residual_at(capture, wing, span, ThoraxBase{capture, thorax}, at,
+                     ResidualOptions{.period_frames = period_frames, .scale = scale});
 }
 
 WingPredictions predict_wing(const WingContext& context, const FrameSpan& span, std::span<const std::size_t> at,
@@ -357,25 +358,27 @@ WingPredictions predict_wing(const WingContext& context, const FrameSpan& span, 
   const RollCurve roll = mirrors ? RollCurve(context, span, at) : RollCurve();
   if (contains(predictors, mirror_residual) || contains(predictors, mirror_periodic)) {
     const MirrorBase mirror{context, span, roll};
-    const LocalScale scale = purpose == Purpose::error_estimate ? LocalScale::compute : LocalScale::skip;
     // The periodic estimate only where it is read: by mirror_periodic, or by the error estimate.
-    // The interpolated one does not depend on the period.
-    const bool periodic = contains(predictors, mirror_periodic) || purpose == Purpose::error_estimate;
-    out.mirror = residual_at(context.capture, context.wing, span, mirror, at, periodic ? context.period_frames : k_nan,
-                             scale);
+    const ResidualOptions options{
+        .period_frames = context.period_frames,
+        .periodic = contains(predictors, mirror_periodic) || purpose == Purpose::error_estimate,
+        .harmonics = true,
+        .scale = purpose == Purpose::error_estimate ? LocalScale::compute : LocalScale::skip};
+    out.mirror = residual_at(context.capture, context.wing, span, mirror, at, options);
     if (contains(predictors, mirror_residual)) out.value[std::size_t(mirror_residual)] = add_residual(mirror, out.mirror, at, false);
     if (contains(predictors, mirror_periodic)) out.value[std::size_t(mirror_periodic)] = add_residual(mirror, out.mirror, at, true);
   }
   if (contains(predictors, mirror_two_line)) {
     const MirrorBase kinked{context, span, roll, true};
     // The kinked mirror differs from the blended one only where it reads the roll curve. Unless
-    // that is at a known frame, both residuals agree at every known frame, and so do their
-    // interpolated estimates (which do not depend on the period): the blend's is reused.
+    // that is at a known frame, both residuals agree at every known frame of the span, and so do
+    // their interpolated estimates: the blend's is reused.
     const bool same_residual = !out.mirror.empty() && !roll.read_at_known_frames();
+    const ResidualOptions options{.period_frames = context.period_frames, .periodic = false, .harmonics = true,
+                                  .scale = LocalScale::skip};
     out.value[std::size_t(mirror_two_line)] = add_residual(
-        kinked,
-        same_residual ? out.mirror : residual_at(context.capture, context.wing, span, kinked, at, k_nan, LocalScale::skip),
-        at, false);
+        kinked, same_residual ? out.mirror : residual_at(context.capture, context.wing, span, kinked, at, options), at,
+        false);
   }
   if (contains(predictors, spline)) out.value[std::size_t(spline)] = spline_at(context, span, at);
   if (contains(predictors, flap_spline)) out.value[std::size_t(flap_spline)] = flap_spline_at(context, span, at);

@@ -3,8 +3,8 @@
 // "The papilio fill"). A residual d(f) (3D, mm) is the difference between a wing and a base
 // prediction of it (the mirror of the other wing, or the thorax); it is known on some frames and
 // wanted on others. Two estimators:
-//   interpolation: PCHIP of each coordinate through the known frames (held constant beyond them);
-//                  this is the fill (`combined`);
+//   interpolation: PCHIP of each coordinate through the known frames (held constant beyond them),
+//                  optionally about a fit of the wingbeat's harmonics; this is the fill (`combined`);
 //   periodic:      the mean of d one and two wingbeats earlier / later (fractional period, linear
 //                  between frames), plus the mismatch at the gap's edges interpolated across it.
 // `combined` is the interpolation; the periodic estimate is one of the predictors the cross-check
@@ -55,12 +55,29 @@ class ResidualSeries {
 // at every known frame; only the error model needs it (NaN when skipped).
 enum class LocalScale : bool { skip, compute };
 
-// Estimates d at each frame of `wanted` (ascending frame indices, none known). `period_frames`
-// is the wingbeat in frames (NaN or < 4 disables the periodic estimator). Frames beyond the known
-// range get the nearest known value (interpolation) and a one-sided edge correction (periodic).
-// A series with no known frame gives NaN estimates.
+// What estimate_residual computes.
+struct ResidualOptions {
+  // The wingbeat (frames); NaN or < 4: none, and neither of the two below.
+  double period_frames = std::numeric_limits<double>::quiet_NaN();
+  bool periodic = true;  // the periodic estimate (else NaN)
+  // The interpolation follows the wingbeat's first two harmonics where they explain the residual
+  // around a short run (below, and docs/algorithms.md, "Harmonic residual"); else PCHIP alone.
+  bool harmonics = false;
+  LocalScale scale = LocalScale::compute;
+};
+
+// Estimates d at each frame of `wanted` (ascending frame indices, none known). Frames beyond the
+// known range get the nearest known value (interpolation) and a one-sided edge correction
+// (periodic). A series with no known frame gives NaN estimates.
+//
+// With options.harmonics, when `wanted` spans at most half a wingbeat and a line plus the
+// wingbeat's first two harmonics, fitted by least squares to d over the known frames within a
+// wingbeat of it, explains at least 90% of d's variance there, the interpolation is that fit plus
+// the PCHIP of d minus the fit: still exact at the known frames, and it follows the residual's
+// swing inside the run where PCHIP alone (monotone between its knots) flattens an extremum, as at
+// the stroke reversal of an asymmetric flight.
 std::vector<ResidualEstimate> estimate_residual(const ResidualSeries& series, const std::vector<std::size_t>& wanted,
-                                                double period_frames, LocalScale scale = LocalScale::compute);
+                                                const ResidualOptions& options);
 
 // The calibrated error estimate (mm) of a filled sample: about 68% of filled samples with
 // estimate e have a true error below e on the benchmark. Grows with the distance to the nearest

@@ -161,6 +161,20 @@ INSTANTIATE_TEST_SUITE_P(Protocols, ModelFillMargin,
                                            MarginCase{"mild", GapKind::both_wings_long, 0.28},
                                            MarginCase{"strong", GapKind::both_wings_long, 0.62}));
 
+// The `phase` gaps of noise-free strongly asymmetric flights (the truths of flights 11..14): the
+// mirror's residual swings with the stroke and peaks in the gap, which the harmonic residual
+// follows (residual_estimate.hpp). Measured 0.65 x the spline (1.78 / 2.74 mm); 0.89 x (2.44 mm)
+// with PCHIP alone. With the synthetic noise (the margins above) the spline stays better (1.19 x).
+TEST(ModelFill, FollowsTheResidualSwingAtTheStrokeReversalOfANoiseFreeAsymmetricFlight) {
+  double papilio = 0, spline = 0;
+  for (std::uint64_t flight = 11; flight <= 14; ++flight) {
+    const Capture truth = test::synthetic_pair(flight, "strong").second;
+    papilio += test::score_fill(truth, truth, GapKind::phase, 1, "papilio").error_sum_mm;
+    spline += test::score_fill(truth, truth, GapKind::phase, 1, "spline").error_sum_mm;
+  }
+  EXPECT_LT(papilio, 0.75 * spline) << papilio << " against " << spline;
+}
+
 // Each predictor alone, on random30 gaps: at most max_ratio x the better of paper and spline
 // (measured: mirror residual 0.30 / 0.54, mirror periodic 0.30 / 0.45, template 0.20 / 0.40,
 // two-line mirror 0.25 / 0.50 for mild / strong; the flap spline, alone about the spline on these
