@@ -344,6 +344,20 @@ double flap_period_frames(const Capture& c, const WingSet& ws) {
   return autocorrelation_period(height, min_lag, max_lag);
 }
 
+namespace {
+
+// Where the thorax noise made the body axis a fitted one, the outputs say so (metadata and note).
+void note_axis_fit(Capture& c, const AxisFit& fit, FillReport& report) {
+  if (fit.halfwidth_frames == 0) return;
+  const std::string what =
+      fmt::format("least squares over {} frames (thorax noise {:.3f} mm; r_t(i+m) - r_t(i) would wobble by {:.2f} deg)",
+                  2 * fit.halfwidth_frames + 1, fit.noise_mm, fit.paper_heading_noise_rad * 180.0 / M_PI);
+  c.metadata["fill.body_axis"] = what;
+  report.notes.push_back("body axis: " + what);
+}
+
+}  // namespace
+
 Expected<FillReport> model_fill(Capture& capture, const FillOptions& options) {
   return model_fill(capture, options, ModelFillConfig{});
 }
@@ -353,7 +367,6 @@ Expected<FillReport> model_fill(Capture& capture, const FillOptions& options, co
   PAPILIO_CHECK(check_no_empty_wing_markers(capture));
   FillReport report;
   spline_fill_marker(capture, ws.thorax, options.extrapolate);
-  const BodyPlanes planes = body_planes(capture, ws.thorax, options);
   if (!has_complete_frame(capture, ws))
     report.notes.push_back("no frame has the thorax and both wings measured: one-wing gaps filled without the mirror");
   const double period = flap_period_frames(capture, ws);
@@ -361,6 +374,8 @@ Expected<FillReport> model_fill(Capture& capture, const FillOptions& options, co
     report.notes.push_back("no wingbeat period found: gaps filled without the neighbouring-wingbeat estimate");
   else
     capture.metadata["fill.period_frames"] = fmt::format("{:.2f}", period);
+  const BodyPlanes planes = body_planes(capture, ws.thorax, options, period);
+  note_axis_fit(capture, planes.fit, report);
   // Both wings' one-wing frames are mirrored from the other's measured samples only.
   const bool hankel = options.hankel && !config.only;
   const RunPlan plan = plan_runs(capture, ws, hankel && hankel_applicable(capture.n_frames(), period));

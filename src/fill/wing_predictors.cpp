@@ -332,8 +332,9 @@ WingContext::WingContext(const Capture& capture_, const BodyPlanes& planes_, std
   roll_is_piecewise_linear = piecewise_linear(raw_roll_rad);
 }
 
-BodyPlanes body_planes(const Capture& capture, std::size_t thorax, const FillOptions& options) {
-  BodyPlanes p{body_axes(capture, thorax, options.step_m), {}};
+BodyPlanes body_planes(const Capture& capture, std::size_t thorax, const FillOptions& options, double period_frames) {
+  const AxisFit fit = choose_axis_fit(capture, thorax, options.step_m, period_frames);
+  BodyPlanes p{fitted_body_axes(capture, thorax, options.step_m, fit.halfwidth_frames), {}, fit};
   p.n_zero.resize(p.axes.size());
   parallel_blocks(p.axes.size(), k_frames_per_block, [&](std::size_t lo, std::size_t hi) {
     for (std::size_t f = lo; f < hi; ++f) p.n_zero[f] = reference_normal(p.axes[f], options.plane_height_mm);

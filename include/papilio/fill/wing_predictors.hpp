@@ -24,6 +24,7 @@
 #include <Eigen/Core>
 
 #include <papilio/core/capture.hpp>
+#include <papilio/fill/body_axis.hpp>
 #include <papilio/fill/options.hpp>
 #include <papilio/fill/residual_estimate.hpp>
 
@@ -49,13 +50,16 @@ inline constexpr PredictorSet k_all_predictors = PredictorSet((1u << k_n_predict
 inline constexpr PredictorSet k_own_wing_predictors =
     PredictorSet(predictor_bit(WingPredictor::spline) | predictor_bit(WingPredictor::flap_spline));
 
-// Body axis (Eq. 1, step m) and reference normal n_zero at every frame; they depend on the thorax
-// only, so they are computed once per fill.
+// Body axis (Eq. 1, step m; fitted over a longer window where the thorax is noisy, body_axis.hpp)
+// and reference normal n_zero at every frame; they depend on the thorax only, so they are computed
+// once per fill. period_frames (the wingbeat, NaN = unknown) bounds the fit's window.
 struct BodyPlanes {
   std::vector<Eigen::Vector3d> axes;
   std::vector<Eigen::Vector3d> n_zero;
+  AxisFit fit;
 };
-BodyPlanes body_planes(const Capture& capture, std::size_t thorax, const FillOptions& options);
+BodyPlanes body_planes(const Capture& capture, std::size_t thorax, const FillOptions& options,
+                       double period_frames = k_nan);
 
 // One wing to predict and the other to mirror. The capture's thorax must be filled already.
 // The constructor reads, once per frame, what every span of every gap asks again (about sixty

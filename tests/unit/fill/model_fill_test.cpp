@@ -128,9 +128,10 @@ TEST(ModelFill, ExactOnAMirroredFlightWithAOneWingGap) {
 }
 
 // Pinned margins: papilio's error is at most this fraction of the better of paper and spline, on
-// every protocol (measured, mild / strong: random30 0.19 / 0.32, random60 0.22 / 0.40, phase
-// 1.06 / 1.17 -- the spline is better there, docs/algorithms.md; 1.04 / 1.20 before the phase factor --, both-wings 0.44 / 0.68,
-// both-wings-long 0.23 / 0.54; 0.33 / 0.65 before its long gaps weighed the neighbouring wingbeats).
+// every protocol (measured, mild / strong: random30 0.19 / 0.31, random60 0.20 / 0.35, phase
+// 0.78 / 0.89, both-wings 0.38 / 0.61, both-wings-long 0.21 / 0.49; with the paper's body axis on
+// these noisy thoraxes, before body_axis.hpp's fit: 0.19 / 0.32, 0.22 / 0.40, 1.04 / 1.19 -- the
+// spline better --, 0.44 / 0.68, 0.23 / 0.54; the phase and both-wing margins fail without the fit).
 struct MarginCase {
   const char* asymmetry;
   GapKind kind;
@@ -146,25 +147,26 @@ TEST_P(ModelFillMargin, BeatsPaperAndSplineOnAsymmetricSyntheticFlights) {
   const double paper = synthetic_error_mm(c.asymmetry, c.kind, "paper");
   const double spline = synthetic_error_mm(c.asymmetry, c.kind, "spline");
   const double model = synthetic_error_mm(c.asymmetry, c.kind, "papilio");
+  RecordProperty("ratio", std::to_string(model / std::min(paper, spline)));
   EXPECT_LT(model, c.max_ratio * std::min(paper, spline)) << "paper " << paper << " spline " << spline;
 }
 
 INSTANTIATE_TEST_SUITE_P(Protocols, ModelFillMargin,
                          ::testing::Values(MarginCase{"mild", GapKind::random30, 0.23},
-                                           MarginCase{"strong", GapKind::random30, 0.37},
-                                           MarginCase{"mild", GapKind::random60, 0.26},
-                                           MarginCase{"strong", GapKind::random60, 0.45},
-                                           MarginCase{"mild", GapKind::phase, 1.12},
-                                           MarginCase{"strong", GapKind::phase, 1.22},
-                                           MarginCase{"mild", GapKind::both_wings, 0.50},
-                                           MarginCase{"strong", GapKind::both_wings, 0.76},
-                                           MarginCase{"mild", GapKind::both_wings_long, 0.28},
-                                           MarginCase{"strong", GapKind::both_wings_long, 0.62}));
+                                           MarginCase{"strong", GapKind::random30, 0.35},
+                                           MarginCase{"mild", GapKind::random60, 0.24},
+                                           MarginCase{"strong", GapKind::random60, 0.39},
+                                           MarginCase{"mild", GapKind::phase, 0.86},
+                                           MarginCase{"strong", GapKind::phase, 0.97},
+                                           MarginCase{"mild", GapKind::both_wings, 0.43},
+                                           MarginCase{"strong", GapKind::both_wings, 0.67},
+                                           MarginCase{"mild", GapKind::both_wings_long, 0.23},
+                                           MarginCase{"strong", GapKind::both_wings_long, 0.53}));
 
 // The `phase` gaps of noise-free strongly asymmetric flights (the truths of flights 11..14): the
 // mirror's residual swings with the stroke and peaks in the gap, which the harmonic residual
 // follows (residual_estimate.hpp). Measured 0.65 x the spline (1.78 / 2.74 mm); 0.89 x (2.44 mm)
-// with PCHIP alone. With the synthetic noise (the margins above) the spline stays better (1.19 x).
+// with PCHIP alone. With the synthetic noise (the margins above) 0.89 x, with the fitted body axis.
 TEST(ModelFill, FollowsTheResidualSwingAtTheStrokeReversalOfANoiseFreeAsymmetricFlight) {
   double papilio = 0, spline = 0;
   for (std::uint64_t flight = 11; flight <= 14; ++flight) {

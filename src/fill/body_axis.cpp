@@ -1,0 +1,105 @@
+#include <papilio/fill/body_axis.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+#include <papilio/core/parallel.hpp>
+#include <papilio/fill/symmetric.hpp>
+
+namespace papilio::fill {
+namespace {
+
+const Eigen::Vector3d k_nan3 = Eigen::Vector3d::Constant(k_nan);
+constexpr double k_median_chi2_1 = 0.4549364231195724;  // median of chi-square, 1 degree of freedom
+constexpr std::size_t k_min_noise_runs = 10;
+constexpr std::size_t k_unknown_period_window = 25;
+
+bool measured_at(const Capture& c, std::size_t f, std::size_t m) {
+  return is_measured(c.fill(f, m)) && !c.is_missing(f, m);
+}
+
+// The median of `v` (reordered); NaN when empty.
+double median_of(std::vector<double>& v) {
+  if (v.empty()) return k_nan;
+  const auto mid = v.begin() + std::ptrdiff_t(v.size() / 2);
+  std::nth_element(v.begin(), mid, v.end());
+  if (v.size() % 2 == 1) return *mid;
+  return 0.5 * (*mid + *std::max_element(v.begin(), mid));
+}
+
+// Slope noise per frame of a least-squares line over n evenly spaced samples of unit noise.
+double slope_noise(std::size_t n) {
+  const double d = double(n);
+  return std::sqrt(12.0 / (d * (d * d - 1.0)));
+}
+
+// m x the least-squares slope of the finite thorax samples in [centre - h, centre + h].
+Eigen::Vector3d fitted_axis(const Capture& c, std::size_t thorax, long centre, long h, std::size_t step_m) {
+  const long n = long(c.n_frames());
+  Eigen::Vector3d sum_x = Eigen::Vector3d::Zero(), sum_tx = Eigen::Vector3d::Zero();
+  double sum_t = 0.0, sum_tt = 0.0, count = 0.0;
+  for (long g = std::max(0L, centre - h); g <= std::min(n - 1, centre + h); ++g) {
+    const Eigen::Vector3d x = c.position(std::size_t(g), thorax);
+    if (!x.allFinite()) continue;
+    const double t = double(g - centre);
+    sum_x += x, sum_tx += t * x, sum_t += t, sum_tt += t * t, count += 1.0;
+  }
+  const double den = count * sum_tt - sum_t * sum_t;
+  if (count < 3.0 || !(den > 0.0)) return k_nan3;
+  const Eigen::Vector3d axis = double(step_m) * (count * sum_tx - sum_t * sum_x) / den;
+  return axis.allFinite() && axis.squaredNorm() > 0.0 ? axis : k_nan3;
+}
+
+}  // namespace
+
+double thorax_noise_mm(const Capture& capture, std::size_t thorax) {
+  std::vector<double> squares;
+  for (std::size_t f = 0; f + 3 < capture.n_frames(); ++f) {
+    if (!(measured_at(capture, f, thorax) && measured_at(capture, f + 1, thorax) &&
+          measured_at(capture, f + 2, thorax) && measured_at(capture, f + 3, thorax)))
+      continue;
+    const Eigen::Vector3d d3 = capture.position(f + 3, thorax) - 3.0 * capture.position(f + 2, thorax) +
+                               3.0 * capture.position(f + 1, thorax) - capture.position(f, thorax);
+    for (int k = 0; k < 3; ++k) squares.push_back(d3[k] * d3[k]);
+  }
+  if (squares.size() < 3 * k_min_noise_runs) return k_nan;
+  return std::sqrt(median_of(squares) / (20.0 * k_median_chi2_1));  // Var(d3) = 20 sigma^2
+}
+
+double thorax_speed_mm_per_frame(const Capture& capture, std::size_t thorax) {
+  std::vector<double> speeds;
+  for (std::size_t f = 0; f + 1 < capture.n_frames(); ++f)
+    if (measured_at(capture, f, thorax) && measured_at(capture, f + 1, thorax))
+      speeds.push_back((capture.position(f + 1, thorax) - capture.position(f, thorax)).norm());
+  return median_of(speeds);
+}
+
+AxisFit choose_axis_fit(const Capture& capture, std::size_t thorax, std::size_t step_m, double period_frames) {
+  AxisFit fit{.noise_mm = thorax_noise_mm(capture, thorax),
+              .speed_mm_per_frame = thorax_speed_mm_per_frame(capture, thorax)};
+  if (!(fit.noise_mm >= 0.0) || !(fit.speed_mm_per_frame > 0.0) || step_m == 0) return fit;
+  fit.paper_heading_noise_rad = std::sqrt(2.0) * fit.noise_mm / (double(step_m) * fit.speed_mm_per_frame);
+  if (fit.paper_heading_noise_rad <= k_max_heading_noise_rad) return fit;
+  const std::size_t widest = std::max<std::size_t>(
+      step_m + 1, std::isfinite(period_frames) ? std::size_t(period_frames / 2.0) : k_unknown_period_window);
+  const double paper_slope_noise = std::sqrt(2.0) / double(step_m);
+  for (std::size_t h = 1; 2 * h + 1 <= widest; ++h) {
+    if (slope_noise(2 * h + 1) < paper_slope_noise) fit.halfwidth_frames = h;  // never noisier than the paper's
+    if (fit.noise_mm * slope_noise(2 * h + 1) / fit.speed_mm_per_frame <= k_max_heading_noise_rad) break;
+  }
+  return fit;
+}
+
+std::vector<Eigen::Vector3d> fitted_body_axes(const Capture& capture, std::size_t thorax, std::size_t step_m,
+                                              std::size_t halfwidth_frames) {
+  if (halfwidth_frames == 0) return body_axes(capture, thorax, step_m);
+  std::vector<Eigen::Vector3d> axes(capture.n_frames(), k_nan3);
+  parallel_blocks(capture.n_frames(), k_frames_per_block, [&](std::size_t lo, std::size_t hi) {
+    for (std::size_t f = lo; f < hi; ++f)
+      if (!capture.is_missing(f, thorax))
+        axes[f] = fitted_axis(capture, thorax, long(f + step_m / 2), long(halfwidth_frames), step_m);
+  });
+  return axes;
+}
+
+}  // namespace papilio::fill
