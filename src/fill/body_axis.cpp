@@ -33,12 +33,16 @@ double slope_noise(std::size_t n) {
   return std::sqrt(12.0 / (d * (d * d - 1.0)));
 }
 
-// m x the least-squares slope of the finite thorax samples in [centre - h, centre + h].
+// m x the least-squares slope of the finite thorax samples in [centre - h, centre + h] within the
+// capture, the centre clamped to its last frame (as the paper's axis is clamped to its end), so the
+// window always holds h + 1 frames or more.
 Eigen::Vector3d fitted_axis(const Capture& c, std::size_t thorax, long centre, long h, std::size_t step_m) {
   const long n = long(c.n_frames());
+  centre = std::min(centre, n - 1);
+  const long first = std::max(0L, centre - h), last = std::min(n - 1, centre + h);
   Eigen::Vector3d sum_x = Eigen::Vector3d::Zero(), sum_tx = Eigen::Vector3d::Zero();
   double sum_t = 0.0, sum_tt = 0.0, count = 0.0;
-  for (long g = std::max(0L, centre - h); g <= std::min(n - 1, centre + h); ++g) {
+  for (long g = first; g <= last; ++g) {
     const Eigen::Vector3d x = c.position(std::size_t(g), thorax);
     if (!x.allFinite()) continue;
     const double t = double(g - centre);

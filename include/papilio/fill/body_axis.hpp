@@ -47,8 +47,8 @@ struct AxisFit {
 AxisFit choose_axis_fit(const Capture& capture, std::size_t thorax, std::size_t step_m, double period_frames);
 
 // The axis at every frame, as body_axes for halfwidth 0 (bit-identical); for h > 0 the fit reads
-// the finite thorax samples in the window (clipped at the capture's ends), NaN where the thorax is
-// missing or fewer than 3 samples are finite. Exact for a thorax path quadratic in time where the
+// the finite thorax samples in the window (clipped at the capture's ends, its centre at most the
+// last frame), NaN where the thorax is missing or fewer than 3 samples are finite. Exact for a thorax path quadratic in time where the
 // window is whole (the slope of a symmetric least-squares line fit is the derivative at its centre).
 std::vector<Eigen::Vector3d> fitted_body_axes(const Capture& capture, std::size_t thorax, std::size_t step_m,
                                               std::size_t halfwidth_frames);

@@ -65,8 +65,14 @@ TEST(FittedBodyAxes, IsTheDerivativeOfAQuadraticPathAtTheWindowsCentre) {
     const Eigen::Vector3d expected = double(m) * (b + 2.0 * q * double(f + m / 2));
     EXPECT_LT((axes[f] - expected).norm(), 1e-9 * expected.norm()) << f;
   }
-  // The windows clipped at the ends still give an axis at every frame.
+  // The windows clipped at the ends still give an axis at every frame, also where the centre
+  // i + m/2 lies beyond the last frame by more than h (a 5-frame window at m = 8), and there the
+  // clipped window of a straight path gives its exact slope.
   for (const Eigen::Vector3d& axis : axes) EXPECT_TRUE(axis.allFinite());
+  Capture line(40, {Marker{"T", Role::thorax}}, k_rate_hz);
+  for (std::size_t f = 0; f < 40; ++f) line.set_position(f, 0, a + b * double(f), FillMethod::measured);
+  for (const Eigen::Vector3d& axis : fitted_body_axes(line, 0, m, 2))
+    EXPECT_LT((axis - double(m) * b).norm(), 1e-9 * b.norm());
   c.clear(50, 0);
   EXPECT_FALSE(fitted_body_axes(c, 0, m, h)[50].allFinite());
 }
