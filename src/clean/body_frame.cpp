@@ -1,5 +1,7 @@
 #include "clean/body_frame.hpp"
 
+#include <papilio/core/median.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <optional>
@@ -61,10 +63,7 @@ double median(std::vector<double>& values) {
     for (std::size_t i = 0; i < k_median_sample; ++i) values[i] = values[i * stride];
     values.resize(k_median_sample);
   }
-  const auto mid = values.begin() + std::ptrdiff_t(values.size() / 2);
-  std::nth_element(values.begin(), mid, values.end());
-  if (values.size() % 2) return *mid;
-  return 0.5 * (*mid + *std::max_element(values.begin(), mid));
+  return median_in_place(values);
 }
 
 double robust_sigma(std::vector<double>& values) {

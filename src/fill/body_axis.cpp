@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <cmath>
 
+#include <papilio/core/median.hpp>
 #include <papilio/core/parallel.hpp>
 #include <papilio/fill/symmetric.hpp>
+#include <papilio/fill/wing_predictors.hpp>
 
 namespace papilio::fill {
 namespace {
@@ -13,19 +15,6 @@ const Eigen::Vector3d k_nan3 = Eigen::Vector3d::Constant(k_nan);
 constexpr double k_median_chi2_1 = 0.4549364231195724;  // median of chi-square, 1 degree of freedom
 constexpr std::size_t k_min_noise_runs = 10;
 constexpr std::size_t k_unknown_period_window = 25;
-
-bool measured_at(const Capture& c, std::size_t f, std::size_t m) {
-  return is_measured(c.fill(f, m)) && !c.is_missing(f, m);
-}
-
-// The median of `v` (reordered); NaN when empty.
-double median_of(std::vector<double>& v) {
-  if (v.empty()) return k_nan;
-  const auto mid = v.begin() + std::ptrdiff_t(v.size() / 2);
-  std::nth_element(v.begin(), mid, v.end());
-  if (v.size() % 2 == 1) return *mid;
-  return 0.5 * (*mid + *std::max_element(v.begin(), mid));
-}
 
 // Slope noise per frame of a least-squares line over n evenly spaced samples of unit noise.
 double slope_noise(std::size_t n) {
@@ -59,23 +48,23 @@ Eigen::Vector3d fitted_axis(const Capture& c, std::size_t thorax, long centre, l
 double thorax_noise_mm(const Capture& capture, std::size_t thorax) {
   std::vector<double> squares;
   for (std::size_t f = 0; f + 3 < capture.n_frames(); ++f) {
-    if (!(measured_at(capture, f, thorax) && measured_at(capture, f + 1, thorax) &&
-          measured_at(capture, f + 2, thorax) && measured_at(capture, f + 3, thorax)))
+    if (!(is_measured_sample(capture, f, thorax) && is_measured_sample(capture, f + 1, thorax) &&
+          is_measured_sample(capture, f + 2, thorax) && is_measured_sample(capture, f + 3, thorax)))
       continue;
     const Eigen::Vector3d d3 = capture.position(f + 3, thorax) - 3.0 * capture.position(f + 2, thorax) +
                                3.0 * capture.position(f + 1, thorax) - capture.position(f, thorax);
     for (int k = 0; k < 3; ++k) squares.push_back(d3[k] * d3[k]);
   }
   if (squares.size() < 3 * k_min_noise_runs) return k_nan;
-  return std::sqrt(median_of(squares) / (20.0 * k_median_chi2_1));  // Var(d3) = 20 sigma^2
+  return std::sqrt(median_in_place(squares) / (20.0 * k_median_chi2_1));  // Var(d3) = 20 sigma^2
 }
 
 double thorax_speed_mm_per_frame(const Capture& capture, std::size_t thorax) {
   std::vector<double> speeds;
   for (std::size_t f = 0; f + 1 < capture.n_frames(); ++f)
-    if (measured_at(capture, f, thorax) && measured_at(capture, f + 1, thorax))
+    if (is_measured_sample(capture, f, thorax) && is_measured_sample(capture, f + 1, thorax))
       speeds.push_back((capture.position(f + 1, thorax) - capture.position(f, thorax)).norm());
-  return median_of(speeds);
+  return median_in_place(speeds);
 }
 
 AxisFit choose_axis_fit(const Capture& capture, std::size_t thorax, std::size_t step_m, double period_frames) {
