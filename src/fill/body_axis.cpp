@@ -45,14 +45,14 @@ Eigen::Vector3d fitted_axis(const Capture& c, std::size_t thorax, long centre, l
 
 }  // namespace
 
-double thorax_noise_mm(const Capture& capture, std::size_t thorax) {
+double marker_noise_mm(const Capture& capture, std::size_t marker) {
   std::vector<double> squares;
   for (std::size_t f = 0; f + 3 < capture.n_frames(); ++f) {
-    if (!(is_measured_sample(capture, f, thorax) && is_measured_sample(capture, f + 1, thorax) &&
-          is_measured_sample(capture, f + 2, thorax) && is_measured_sample(capture, f + 3, thorax)))
+    if (!(is_measured_sample(capture, f, marker) && is_measured_sample(capture, f + 1, marker) &&
+          is_measured_sample(capture, f + 2, marker) && is_measured_sample(capture, f + 3, marker)))
       continue;
-    const Eigen::Vector3d d3 = capture.position(f + 3, thorax) - 3.0 * capture.position(f + 2, thorax) +
-                               3.0 * capture.position(f + 1, thorax) - capture.position(f, thorax);
+    const Eigen::Vector3d d3 = capture.position(f + 3, marker) - 3.0 * capture.position(f + 2, marker) +
+                               3.0 * capture.position(f + 1, marker) - capture.position(f, marker);
     for (int k = 0; k < 3; ++k) squares.push_back(d3[k] * d3[k]);
   }
   if (squares.size() < 3 * k_min_noise_runs) return k_nan;
@@ -68,7 +68,7 @@ double thorax_speed_mm_per_frame(const Capture& capture, std::size_t thorax) {
 }
 
 AxisFit choose_axis_fit(const Capture& capture, std::size_t thorax, std::size_t step_m, double period_frames) {
-  AxisFit fit{.noise_mm = thorax_noise_mm(capture, thorax),
+  AxisFit fit{.noise_mm = marker_noise_mm(capture, thorax),
               .speed_mm_per_frame = thorax_speed_mm_per_frame(capture, thorax)};
   if (!(fit.noise_mm >= 0.0) || !(fit.speed_mm_per_frame > 0.0) || step_m == 0) return fit;
   fit.paper_heading_noise_rad = std::sqrt(2.0) * fit.noise_mm / (double(step_m) * fit.speed_mm_per_frame);

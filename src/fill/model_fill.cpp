@@ -6,11 +6,13 @@
 #include <functional>
 #include <limits>
 #include <numeric>
+#include <optional>
 
 #include <fmt/core.h>
 
 #include <papilio/core/parallel.hpp>
 #include <papilio/core/spline.hpp>
+#include <papilio/fill/denoise.hpp>
 #include <papilio/fill/error_calibration.hpp>
 #include <papilio/fill/gap_select.hpp>
 #include <papilio/fill/hankel_predictor.hpp>
@@ -356,6 +358,58 @@ void note_axis_fit(Capture& c, const AxisFit& fit, FillReport& report) {
   report.notes.push_back("body axis: " + what);
 }
 
+// The denoised view the fill is to read (denoise.hpp), or nothing: as config.denoise says, else
+// where the capture is noisy and the hold-out test finds the view better.
+std::optional<Capture> choose_view(const Capture& capture, const WingSet& ws, const FillOptions& options,
+                                   const ModelFillConfig& config, double period, DenoiseChoice& choice) {
+  choice = denoise_noise(capture, ws);
+  bool use = config.denoise.value_or(false);
+  if (!config.denoise && choice.considered) {
+    FillOptions quick = options;
+    quick.hankel = false;
+    ModelFillConfig as_is = config, denoised = config;
+    as_is.denoise = false, denoised.denoise = true;
+    HoldOutScore total;
+    for (std::size_t round = 0; round < k_hold_out_rounds; ++round) {
+      const HoldOut hold_out = hold_out_windows(capture, ws, round);
+      Capture a = hold_out.hidden, b = hold_out.hidden;
+      if (hold_out.samples.empty() || !model_fill(a, quick, as_is) || !model_fill(b, quick, denoised)) continue;
+      const HoldOutScore score = score_hold_out(a, b, hold_out);
+      total.a_mm2 += score.a_mm2 * double(score.count), total.b_mm2 += score.b_mm2 * double(score.count);
+      total.count += score.count;
+    }
+    choice.n_samples = total.count;
+    if (total.count >= k_hold_out_min_samples) {
+      choice.as_is_rms_mm = std::sqrt(total.a_mm2 / double(total.count));
+      choice.view_rms_mm = std::sqrt(total.b_mm2 / double(total.count));
+      use = total.b_mm2 < k_denoise_min_gain * total.a_mm2;
+    }
+  }
+  if (!use) return std::nullopt;
+  choice.used = true, choice.window_frames = denoise_window_frames(period);
+  const std::array<std::size_t, 3> markers{ws.thorax, ws.right, ws.left};
+  return denoised_copy(capture, markers, choice.window_frames);
+}
+
+// Where the capture is noisy, the outputs say whether the fill read a denoised view and why
+// (metadata; a note when it did).
+void note_denoise(Capture& c, const DenoiseChoice& d, FillReport& report) {
+  if (!d.considered && !d.used) return;
+  const std::string noise = fmt::format("noise thorax {:.3f}, right wing {:.3f}, left wing {:.3f} mm", d.noise_mm[0],
+                                        d.noise_mm[1], d.noise_mm[2]);
+  const std::string test = d.n_samples ? fmt::format("hold-out rms {:.2f} mm as measured, {:.2f} mm denoised, {} samples",
+                                                     d.as_is_rms_mm, d.view_rms_mm, d.n_samples)
+                                       : std::string("no hold-out test");
+  if (!d.used) {
+    c.metadata["fill.denoise"] = fmt::format("not used ({}; {})", noise, test);
+    return;
+  }
+  const std::string what = fmt::format("Savitzky-Golay order {} over {} frames ({}; {})", k_denoise_order,
+                                       d.window_frames, noise, test);
+  c.metadata["fill.denoise"] = what;
+  report.notes.push_back("predictions read a denoised view of the measured samples: " + what);
+}
+
 }  // namespace
 
 Expected<FillReport> model_fill(Capture& capture, const FillOptions& options) {
@@ -380,12 +434,24 @@ Expected<FillReport> model_fill(Capture& capture, const FillOptions& options, co
   const bool hankel = options.hankel && !config.only;
   const RunPlan plan = plan_runs(capture, ws, hankel && hankel_applicable(capture.n_frames(), period));
   std::vector<GapRecord> records;
+  DenoiseChoice denoise;
+  const std::optional<Capture> view = choose_view(capture, ws, options, config, period, denoise);
+  note_denoise(capture, denoise, report);
   // Built once: they cache which samples are measured, the measured roll and the wing's flap
   // coordinates, which the fill's own writes (filled samples, never measured ones) do not change.
   const WingContext left{capture, planes, ws.thorax, ws.left, ws.right, period};
   const WingContext right{capture, planes, ws.thorax, ws.right, ws.left, period};
-  fill_one_wing(capture, left, right, config, plan, records);
-  fill_one_wing(capture, right, left, config, plan, records);
+  // The one-wing gaps read the denoised view where the fill chose it (the fill writes into
+  // `capture`); the both-wing gaps never do: on the shared flight 6, the only one noisy enough,
+  // the view took both-wings from 13.30 to 15.79 mm (the spline 13.82), where the noisy synthetic
+  // flights gain 3% (4.12 -> 4.01 mm).
+  std::optional<WingContext> view_left, view_right;
+  if (view) {
+    view_left.emplace(*view, planes, ws.thorax, ws.left, ws.right, period);
+    view_right.emplace(*view, planes, ws.thorax, ws.right, ws.left, period);
+  }
+  fill_one_wing(capture, view ? *view_left : left, view ? *view_right : right, config, plan, records);
+  fill_one_wing(capture, view ? *view_right : right, view ? *view_left : left, config, plan, records);
   fill_both_missing(capture, left, config, plan, records);
   fill_both_missing(capture, right, config, plan, records);
   fill_rest_by_spline(capture, ws.thorax, ws.left, period, options.extrapolate);

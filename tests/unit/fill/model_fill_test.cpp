@@ -46,7 +46,7 @@ double synthetic_error_mm(const std::string& asymmetry, GapKind kind, const std:
 // The same for model_fill with one predictor alone (`only`) or the cross-check (nullopt).
 double ablation_error_mm(const std::string& asymmetry, GapKind kind, std::optional<WingPredictor> only) {
   return mean_error_mm(asymmetry, kind,
-                       [&](Capture& c) { return model_fill(c, FillOptions{}, ModelFillConfig{only}).has_value(); });
+                       [&](Capture& c) { return model_fill(c, FillOptions{}, ModelFillConfig{only, std::nullopt}).has_value(); });
 }
 
 TEST(ModelFill, RollFromWingVectorRecoversTheMirrorPlane) {
@@ -100,7 +100,7 @@ TEST(ModelFill, WithTooFewWindowsTheEstimateComesFromTheSyntheticModel) {
     const WingSet ws = require_wing_set(c).value();
     test::cut(c, ws.left, 100, 3);
     test::cut(c, ws.left, 200, 3), test::cut(c, ws.right, 200, 3);
-    const Expected<FillReport> report = model_fill(c, FillOptions{}, ModelFillConfig{only});
+    const Expected<FillReport> report = model_fill(c, FillOptions{}, ModelFillConfig{only, std::nullopt});
     ASSERT_TRUE(report);
     bool noted = false;
     for (const std::string& note : report->notes) noted = noted || note.find("synthetic-flight model") != std::string::npos;
@@ -265,7 +265,7 @@ TEST(GapSelect, ModelFillFollowsTheCrossCheck) {
   // weight beside the exact spline on this (unflapping, cubic) left wing; below 0.05 without it.
   EXPECT_LT(test::mean_error_mm(c, truth, 2, gapped), 0.1);
   Capture mirror_only = gapped;
-  ASSERT_TRUE(model_fill(mirror_only, FillOptions{}, ModelFillConfig{mirror_residual}));
+  ASSERT_TRUE(model_fill(mirror_only, FillOptions{}, ModelFillConfig{mirror_residual, std::nullopt}));
   EXPECT_GT(test::mean_error_mm(mirror_only, truth, 2, gapped), 1.0);
 }
 
