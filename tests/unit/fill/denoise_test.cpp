@@ -86,32 +86,49 @@ TEST(DenoisedCopy, HalvesTheNoiseOfAWingbeat) {
   RecordProperty("edge", std::to_string(view_edge / raw_edge));
 }
 
-// The hold-out windows hide only measured samples, whole windows of each wing, staggered, and keep
-// their values; rounds shift them.
-TEST(HoldOut, HidesWholeMeasuredWindowsOfEachWing) {
-  const Capture observed = test::synthetic_pair(21, "mild").first;
-  const WingSet ws = require_wing_set(observed).value();
-  const HoldOut h0 = hold_out_windows(observed, ws, 0), h1 = hold_out_windows(observed, ws, 1);
-  ASSERT_GE(h0.samples.size(), 2 * 3 * k_hold_out_window_frames);
-  EXPECT_EQ(h0.samples.size() % k_hold_out_window_frames, 0u);
-  EXPECT_NE(h0.samples.front(), h1.samples.front());
-  std::size_t left = 0;
-  for (std::size_t i = 0; i < h0.samples.size(); ++i) {
-    const auto [f, m] = h0.samples[i];
-    EXPECT_TRUE(h0.hidden.is_missing(f, m));
-    EXPECT_EQ(h0.truth_mm[i], observed.position(f, m));
-    left += m == ws.left;
+// White noise reads the same at the fifth differences as at the third; a rough but correlated path
+// (white noise summed three times: its third differences are white, its fifth 0.69 of them) reads
+// less there: only the first is denoised.
+TEST(MarkerNoise, ReadsWhiteNoiseAlikeAtEveryDifferenceOrder) {
+  Capture white(600, {Marker{"T", Role::thorax}, Marker{"R", Role::right_wing}, Marker{"L", Role::left_wing}}, 500.0);
+  Capture rough = white;
+  std::mt19937_64 rng(11);
+  std::normal_distribution<double> noise(0.0, 0.3);
+  std::vector<Eigen::Vector3d> n(600), summed(600);
+  for (auto& v : n) v = Eigen::Vector3d(noise(rng), noise(rng), noise(rng));
+  Eigen::Vector3d s1 = Eigen::Vector3d::Zero(), s2 = s1, s3 = s1;
+  for (std::size_t f = 0; f < 600; ++f) s1 += n[f], s2 += s1, s3 += s2, summed[f] = s3 * (0.8 / 0.3);
+  for (std::size_t f = 0; f < 600; ++f) {
+    const double a = 2.0 * M_PI * double(f) / 50.0;
+    const Eigen::Vector3d thorax(2.5 * double(f), 0, 300), wing(40 * std::cos(a), 40, 30 * std::sin(a));
+    for (std::size_t m = 0; m < 3; ++m) {
+      const Eigen::Vector3d p = m == 0 ? thorax : thorax + (m == 1 ? wing : Eigen::Vector3d(wing.x(), -wing.y(), wing.z()));
+      white.set_position(f, m, p + n[f], FillMethod::measured);
+      rough.set_position(f, m, p + (m == 2 ? summed[f] : Eigen::Vector3d::Zero()), FillMethod::measured);
+    }
   }
-  EXPECT_GT(left, 0u);
-  EXPECT_LT(left, h0.samples.size());
-  const HoldOutScore same = score_hold_out(h0.hidden, observed, h0);
-  EXPECT_EQ(same.count, 0u);  // the hidden samples are missing: nothing both filled
+  EXPECT_NEAR(marker_noise_mm(white, 2, 5) / marker_noise_mm(white, 2), 1.0, 0.1);
+  EXPECT_GT(marker_noise_mm(rough, 2), k_denoise_min_noise_mm);
+  EXPECT_LT(marker_noise_mm(rough, 2, 5) / marker_noise_mm(rough, 2), k_denoise_min_whiteness);
+  const WingSet ws{0, 1, 2};
+  DenoiseChoice choice;
+  EXPECT_TRUE(denoised_view(white, ws, 50.0, std::nullopt, true, choice).has_value());
+  EXPECT_TRUE(choice.used);
+  EXPECT_EQ(choice.window_frames, 15u);
+  EXPECT_FALSE(denoised_view(rough, ws, 50.0, std::nullopt, true, choice).has_value());
+  EXPECT_FALSE(choice.used);
+  EXPECT_TRUE(denoised_view(rough, ws, 50.0, true, true, choice).has_value());
+  EXPECT_FALSE(denoised_view(white, ws, 50.0, false, true, choice).has_value());
+  // Not allowed (the fill's cost regime): noisy, but no view.
+  EXPECT_FALSE(denoised_view(white, ws, 50.0, std::nullopt, false, choice).has_value());
+  EXPECT_TRUE(choice.noisy);
+  EXPECT_FALSE(choice.used);
 }
 
-// The view on the noisy synthetic flights: the fill decides for it (metadata and note), and its
-// `phase` error over flights 301..304 (strong, 0.3 mm) is below that of the fill without it
-// (measured over 20 flights 301..320: 2.19 against 2.62 mm; the spline 2.82).
-TEST(ModelFill, ReadsADenoisedViewOfANoisyCaptureWhereItsHoldOutSaysSo) {
+// The view on the noisy synthetic flights: the fill takes it (metadata), and its `phase` error over
+// flights 301..304 (strong, 0.3 mm) is below that of the fill without it (measured over 20 flights
+// 301..320: 2.03 against 2.62 mm; the spline 2.82).
+TEST(ModelFill, ReadsADenoisedViewOfANoisyCapture) {
   double decided = 0, off = 0;
   std::size_t used = 0;
   for (std::uint64_t flight = 301; flight <= 304; ++flight) {
@@ -128,7 +145,7 @@ TEST(ModelFill, ReadsADenoisedViewOfANoisyCaptureWhereItsHoldOutSaysSo) {
     }).error_sum_mm;
   }
   RecordProperty("ratio", std::to_string(decided / off));
-  EXPECT_GE(used, 2u);
+  EXPECT_EQ(used, 4u);
   EXPECT_LT(decided, 0.9 * off) << decided << " against " << off;
   // A noise-free flight is not considered at all.
   Capture truth = test::synthetic_pair(301, "strong").second;

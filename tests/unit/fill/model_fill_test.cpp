@@ -179,7 +179,7 @@ TEST(ModelFill, FollowsTheResidualSwingAtTheStrokeReversalOfANoiseFreeAsymmetric
 
 // Each predictor alone, on random30 gaps: at most max_ratio x the better of paper and spline
 // (measured: mirror residual 0.30 / 0.54, mirror periodic 0.30 / 0.45, template 0.20 / 0.40,
-// two-line mirror 0.25 / 0.50 for mild / strong; the flap spline, alone about the spline on these
+// two-line mirror 0.25 / 0.50 for mild / strong, 0.56 strong since it reads the denoised view; the flap spline, alone about the spline on these
 // flights, is tested on the shared flights: shared_fill_test.cpp).
 struct PredictorCase {
   const char* asymmetry;
@@ -208,7 +208,7 @@ INSTANTIATE_TEST_SUITE_P(Predictors, PredictorMargin,
                                            PredictorCase{"mild", template_beat, 0.25},
                                            PredictorCase{"strong", template_beat, 0.46},
                                            PredictorCase{"mild", mirror_two_line, 0.29},
-                                           PredictorCase{"strong", mirror_two_line, 0.56}));
+                                           PredictorCase{"strong", mirror_two_line, 0.58}));
 
 // The cross-check's weighting against the previous default, the mirror residual alone.
 TEST(ModelFill, CrossCheckWeightingBeatsTheMirrorResidualAlone) {
