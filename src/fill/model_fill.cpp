@@ -67,9 +67,9 @@ std::vector<std::pair<std::size_t, std::size_t>> consecutive_runs(const std::vec
   return runs;
 }
 
-// The positions of the run frames[0..] of consecutive wanted frames: the predictors of `spec`
-// weighted by the cross-check (or config.only alone); NaN where left missing. Reads measured
-// samples only, so runs can be computed in parallel.
+// The positions of the run frames[0..] of consecutive wanted frames: the predictors of `spec` on
+// `ctx` weighted by the cross-check on `check_ctx` (or config.only alone); NaN where left missing.
+// Reads measured samples only, so runs can be computed in parallel.
 std::vector<Eigen::Vector3d> predict_run(const WingContext& ctx, const WingContext& check_ctx,
                                          std::span<const std::size_t> frames, const CrossCheckSpec& spec,
                                          const ModelFillConfig& config, std::vector<HiddenSample>* hidden) {
@@ -97,12 +97,13 @@ std::vector<Eigen::Vector3d> predict_run(const WingContext& ctx, const WingConte
   return out;
 }
 
-// The one-wing run frames[0..]. `other_ctx`: the other wing's, for the cross-check's phase factor
-// (nullptr: none).
+// The one-wing run frames[0..], predicted from `ctx` and cross-checked on `check_ctx` (the same
+// wing, on the capture as measured where ctx reads its denoised view). `other_ctx`: the other
+// wing's on the capture, for the cross-check's phase factor (nullptr: none).
 std::vector<Eigen::Vector3d> fill_run(const WingContext& ctx, const WingContext& check_ctx, const WingContext* other_ctx,
                                       std::span<const std::size_t> frames, const ModelFillConfig& config,
                                       const RunPlan& plan, std::vector<HiddenSample>* hidden) {
-  const CrossCheckSpec spec{k_all_predictors, ctx.default_predictor(), true, plan.n_windows(), other_ctx,
+  const CrossCheckSpec spec{k_all_predictors, check_ctx.default_predictor(), true, plan.n_windows(), other_ctx,
                             plan.skip_unscorable()};
   return predict_run(ctx, check_ctx, frames, spec, config, hidden);
 }
@@ -407,9 +408,9 @@ Expected<FillReport> model_fill(Capture& capture, const FillOptions& options, co
   const WingContext left{capture, planes, ws.thorax, ws.left, ws.right, period};
   const WingContext right{capture, planes, ws.thorax, ws.right, ws.left, period};
   // The one-wing gaps read the denoised view where the fill chose it (the fill writes into
-  // `capture`); the both-wing gaps never do: on the shared flight 6, the only one noisy enough,
-  // the view took both-wings from 13.30 to 15.79 mm (the spline 13.82), where the noisy synthetic
-  // flights gain 3% (4.12 -> 4.01 mm).
+  // `capture`); the both-wing gaps never do: on the shared flight 6 (its left wing rough, 0.26 mm,
+  // though not white) the view took both-wings from 13.30 to 15.79 mm (the spline 13.82), where the
+  // noisy synthetic flights gain 3% (4.12 -> 4.01 mm).
   std::optional<WingContext> view_left, view_right;
   if (view) {
     view_left.emplace(*view, planes, ws.thorax, ws.left, ws.right, period);
