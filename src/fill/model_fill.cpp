@@ -341,7 +341,8 @@ double flap_period_frames(const Capture& c, const WingSet& ws) {
   if (finite < min_lag * 2 + 20) return k_nan;
   max_lag = std::min(max_lag, c.n_frames() - 20);  // at least 20 pairs at the longest lag
   if (max_lag <= min_lag) return k_nan;
-  return autocorrelation_period(height, min_lag, max_lag);
+  // The best-fitting sinusoid's period, refined by the autocorrelation's peak near it.
+  return autocorrelation_period(height, min_lag, max_lag, sinusoid_period(height, min_lag, max_lag));
 }
 
 namespace {

@@ -4,6 +4,7 @@
 #include <array>
 #include <cassert>
 #include <cmath>
+#include <complex>
 #include <iterator>
 #include <optional>
 #include <utility>
@@ -381,7 +382,65 @@ std::vector<ResidualEstimate> estimate_residual(const ResidualSeries& series, co
   return out;
 }
 
-double autocorrelation_period(const std::vector<double>& series, std::size_t min_lag, std::size_t max_lag) {
+namespace {
+
+// Least squares of series[first, last) on [1, cos, sin] at `period` frames: {explained, total}
+// sums of squares about the block's mean (0, 0 with fewer than 20 finite samples). The cosine and
+// sine come by one rotation per frame rather than a call each.
+std::pair<double, double> sinusoid_fit(const std::vector<double>& series, std::size_t first, std::size_t last,
+                                       double period) {
+  const std::complex<double> step = std::polar(1.0, 2.0 * M_PI / period);
+  std::complex<double> z = 1.0;
+  Eigen::Matrix3d normal = Eigen::Matrix3d::Zero();
+  Eigen::Vector3d rhs = Eigen::Vector3d::Zero();
+  double sum = 0.0, sum_sq = 0.0;
+  std::size_t n = 0;
+  for (std::size_t t = first; t < last; ++t, z *= step) {
+    const double v = series[t];
+    if (!std::isfinite(v)) continue;
+    const Eigen::Vector3d x(1.0, z.real(), z.imag());
+    normal.selfadjointView<Eigen::Lower>().rankUpdate(x);
+    rhs += x * v, sum += v, sum_sq += v * v, ++n;
+  }
+  if (n < 20) return {0.0, 0.0};
+  normal = normal.selfadjointView<Eigen::Lower>();
+  const Eigen::LDLT<Eigen::Matrix3d> ldlt(normal);
+  const double mean_part = sum * sum / double(n);
+  if (ldlt.info() != Eigen::Success) return {0.0, sum_sq - mean_part};
+  return {ldlt.solve(rhs).dot(rhs) - mean_part, sum_sq - mean_part};
+}
+
+}  // namespace
+
+double sinusoid_period(const std::vector<double>& series, std::size_t min_lag, std::size_t max_lag) {
+  if (min_lag < 2 || max_lag <= min_lag) return k_nan;
+  // Blocks of five longest periods, each fitted with its own phase: the fit's peak is then about
+  // period^2 / block wide (a 0.5-frame grid finds it), and a long capture reads at most
+  // k_max_blocks of them, evenly spread; a capture shorter than two blocks is one block.
+  constexpr std::size_t k_max_blocks = 32;
+  const std::size_t block = 5 * max_lag, n = series.size();
+  std::vector<std::size_t> starts{0};
+  std::size_t length = n;
+  if (n >= 2 * block) {
+    length = block;
+    const std::size_t count = std::min(k_max_blocks, n / block);
+    starts.clear();
+    for (std::size_t i = 0; i < count; ++i) starts.push_back(i * (n - block) / std::max<std::size_t>(1, count - 1));
+  }
+  double best = k_nan, best_explained = 0.0;
+  for (double period = double(min_lag); period <= double(max_lag); period += 0.5) {
+    double explained = 0.0, total = 0.0;
+    for (std::size_t s : starts) {
+      const auto [e, t] = sinusoid_fit(series, s, s + length, period);
+      explained += e, total += t;
+    }
+    if (total > 0.0 && explained / total > best_explained) best_explained = explained / total, best = period;
+  }
+  return best;
+}
+
+double autocorrelation_period(const std::vector<double>& series, std::size_t min_lag, std::size_t max_lag,
+                              double guess_frames) {
   if (min_lag < 2 || max_lag <= min_lag || series.size() < max_lag + 10) return k_nan;
   // Pearson correlation of the series with itself shifted by `lag`, over the pairs both finite.
   // At most ~64k pairs per lag, evenly spread: a long capture has thousands of wingbeats, and all
@@ -405,14 +464,23 @@ double autocorrelation_period(const std::vector<double>& series, std::size_t min
   double top = 0.0;
   for (std::size_t lag = min_lag; lag <= max_lag; ++lag)
     if (r[lag] > 0.0 && r[lag] > r[lag - 1] && r[lag] >= r[lag + 1]) peaks.push_back(lag), top = std::max(top, r[lag]);
-  // The first peak nearly as high as the highest: the period, not a multiple of it.
   std::size_t best = 0;
-  for (std::size_t lag : peaks)
-    if (r[lag] >= 0.8 * top) {
-      best = lag;
-      break;
-    }
-  if (best == 0) return k_nan;
+  if (std::isfinite(guess_frames)) {
+    // The peak nearest the guess, within a quarter of it.
+    for (std::size_t lag : peaks)
+      if (std::abs(double(lag) - guess_frames) <= 0.25 * guess_frames &&
+          (best == 0 || std::abs(double(lag) - guess_frames) < std::abs(double(best) - guess_frames)))
+        best = lag;
+    if (best == 0) return guess_frames;
+  } else {
+    // The first peak nearly as high as the highest: the period, not a multiple of it.
+    for (std::size_t lag : peaks)
+      if (r[lag] >= 0.8 * top) {
+        best = lag;
+        break;
+      }
+    if (best == 0) return k_nan;
+  }
   const double denom = r[best - 1] - 2.0 * r[best] + r[best + 1];
   const double shift = denom < 0.0 ? 0.5 * (r[best - 1] - r[best + 1]) / denom : 0.0;
   return double(best) + std::clamp(shift, -0.5, 0.5);

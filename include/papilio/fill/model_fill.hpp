@@ -28,8 +28,9 @@ namespace papilio::fill {
 double roll_from_wing_vector(const Eigen::Vector3d& axis, const Eigen::Vector3d& n_zero, const Eigen::Vector3d& r_r,
                              const Eigen::Vector3d& r_l);
 
-// Wingbeat period (frames) of a capture: autocorrelation of the height of the better-measured wing
-// above the thorax, over flapping frequencies 5..25 Hz. NaN when it cannot be found (too short,
+// Wingbeat period (frames) of a capture, from the height of the better-measured wing above the
+// thorax over flapping frequencies 5..25 Hz: the best-fitting sinusoid's period, refined by the
+// autocorrelation's peak near it (residual_estimate.hpp). NaN when it cannot be found (too short,
 // no peak, no rate).
 double flap_period_frames(const Capture& capture, const WingSet& wings);
 

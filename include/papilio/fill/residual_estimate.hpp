@@ -86,10 +86,23 @@ std::vector<ResidualEstimate> estimate_residual(const ResidualSeries& series, co
 double estimated_error_mm(const ResidualEstimate& estimate, double period_frames);
 
 // Wingbeat period (frames) of a series from its autocorrelation (Pearson correlation of the series
-// with itself shifted, NaN pairs skipped) over lags [min_lag, max_lag]: the first local peak at
-// least 0.8 x the highest, refined to a fraction of a frame by a parabola through it. NaN when the
-// series is shorter than max_lag + 10 or has no positive peak. Beyond 65536 frames each lag uses
-// 65536 evenly spread pairs (the same period, at a bounded cost).
-double autocorrelation_period(const std::vector<double>& series, std::size_t min_lag, std::size_t max_lag);
+// with itself shifted, NaN pairs skipped) over lags [min_lag, max_lag]: the local peak nearest
+// `guess_frames` within a quarter of it (the guess itself when there is none), or without a guess
+// the first local peak at least 0.8 x the highest; refined to a fraction of a frame by a parabola
+// through it. NaN when the series is shorter than max_lag + 10 or (without a guess) has no
+// positive peak. Beyond 65536 frames each lag uses 65536 evenly spread pairs (the same period, at
+// a bounded cost).
+double autocorrelation_period(const std::vector<double>& series, std::size_t min_lag, std::size_t max_lag,
+                              double guess_frames = std::numeric_limits<double>::quiet_NaN());
+
+// The period (frames, on a 0.5-frame grid over [min_lag, max_lag]) of the sinusoid that best fits
+// the series by least squares (NaN samples skipped: gaps need no filling). A wingbeat that varies
+// from beat to beat can correlate better with the beat after next than with the next (shared
+// flight 1: 0.63 at 45 frames, 0.96 at 90), and one wing's height carries the body's roll as well
+// (synthetic strong asymmetry: 20 deg near half the wingbeat); the autocorrelation's highest peak
+// then sits at two wingbeats, the best-fitting sinusoid at one. Coarse: the autocorrelation refines
+// it. NaN with fewer than 20 finite samples. A series of two blocks of 5 x max_lag frames or more
+// is fitted block by block (each its own phase: the beat drifts), at most 32 blocks evenly spread.
+double sinusoid_period(const std::vector<double>& series, std::size_t min_lag, std::size_t max_lag);
 
 }  // namespace papilio::fill

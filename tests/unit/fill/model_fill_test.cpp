@@ -67,6 +67,19 @@ TEST(ModelFill, FlapPeriodOfATenHertzFlightIsFiftyFrames) {
   EXPECT_NEAR(flap_period_frames(observed, ws), 50.0, 1.0);
 }
 
+// Strong asymmetry rolls the body 20 deg at 3.5-4.5 Hz, near half the wingbeat: one wing's height
+// then correlates better two wingbeats on than one, and the autocorrelation's first peak at 0.8 of
+// the highest read 100 frames on seeds 323, 327, 338 and 340 (with `phase` gaps as well).
+TEST(ModelFill, FlapPeriodIsOneWingbeatWhereTheRollRepeatsEveryTwo) {
+  for (std::uint64_t seed = 321; seed <= 340; ++seed) {
+    const auto [observed, truth] = test::synthetic_pair(seed, "strong");
+    const WingSet ws = require_wing_set(observed).value();
+    const Capture gapped = test::apply_gap_layout(observed, ws, test::make_gap_layout(truth, ws, test::GapKind::phase, 1));
+    EXPECT_NEAR(flap_period_frames(observed, ws), 50.0, 2.0) << "seed " << seed;  // not 100
+    EXPECT_NEAR(flap_period_frames(gapped, ws), 50.0, 2.0) << "seed " << seed << ", phase gaps";
+  }
+}
+
 TEST(ModelFill, NeverChangesAMeasuredSampleAndEstimatesEveryFilledOne) {
   const auto [observed, truth] = test::synthetic_pair(5, "strong");
   const WingSet ws = require_wing_set(observed).value();

@@ -1,6 +1,7 @@
 #include <papilio/fill/residual_estimate.hpp>
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <random>
 
@@ -95,6 +96,44 @@ TEST(HarmonicResidual, NeedsAPeriod) {
   no_period.period_frames = std::numeric_limits<double>::quiet_NaN();
   const std::vector<ResidualEstimate> a = estimate_residual(s, at, k_pchip), b = estimate_residual(s, at, no_period);
   for (std::size_t i = 0; i < at.size(); ++i) EXPECT_EQ(a[i].interpolated, b[i].interpolated) << at[i];
+}
+
+
+// A wingbeat of 50 frames whose every other beat is larger: the series repeats exactly every 100
+// frames, and its correlation one wingbeat on is 0.6 against 1.0 two wingbeats on.
+std::vector<double> alternating_beats(std::size_t n_frames) {
+  std::vector<double> h(n_frames);
+  for (std::size_t f = 0; f < n_frames; ++f)
+    h[f] = std::sin(2 * std::numbers::pi * double(f) / 50.0) + 0.5 * std::sin(2 * std::numbers::pi * double(f) / 100.0);
+  return h;
+}
+
+TEST(Period, SinusoidFitFindsThePeriodAcrossGaps) {
+  std::vector<double> h(400);
+  for (std::size_t f = 0; f < h.size(); ++f) h[f] = 3.0 * std::cos(2 * std::numbers::pi * double(f) / 47.3 + 0.4) + 1.0;
+  for (std::size_t f = 60; f < 110; ++f) h[f] = std::numeric_limits<double>::quiet_NaN();  // a gap of a wingbeat
+  for (std::size_t f = 250; f < 262; ++f) h[f] = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_NEAR(sinusoid_period(h, 20, 100), 47.3, 0.25);
+  EXPECT_NEAR(autocorrelation_period(h, 20, 100, sinusoid_period(h, 20, 100)), 47.3, 0.2);
+}
+
+TEST(Period, TheSinusoidKeepsTheAutocorrelationOffTwoWingbeats) {
+  const std::vector<double> h = alternating_beats(300);
+  EXPECT_NEAR(autocorrelation_period(h, 20, 100), 100.0, 0.5);  // the highest peak, no guess
+  EXPECT_NEAR(sinusoid_period(h, 20, 100), 50.0, 0.5);
+  EXPECT_NEAR(autocorrelation_period(h, 20, 100, sinusoid_period(h, 20, 100)), 50.0, 1.0);
+}
+
+TEST(Period, AGuessWithNoPeakNearItIsKept) {
+  const std::vector<double> h = alternating_beats(300);
+  EXPECT_EQ(autocorrelation_period(h, 20, 100, 75.0), 75.0);  // peaks at 50 and 100: both > 25% off
+}
+
+TEST(Period, TooFewSamplesHaveNoPeriod) {
+  std::vector<double> h = alternating_beats(300);
+  for (std::size_t f = 19; f < h.size(); ++f) h[f] = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_TRUE(std::isnan(sinusoid_period(h, 20, 100)));
+  EXPECT_TRUE(std::isnan(sinusoid_period(h, 20, 20)));
 }
 
 }  // namespace
