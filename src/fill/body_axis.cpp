@@ -14,6 +14,7 @@ namespace {
 const Eigen::Vector3d k_nan3 = Eigen::Vector3d::Constant(k_nan);
 constexpr double k_median_chi2_1 = 0.4549364231195724;  // median of chi-square, 1 degree of freedom
 constexpr std::size_t k_min_noise_runs = 10;
+constexpr std::size_t k_noise_frames = 50000;
 constexpr std::size_t k_unknown_period_window = 25;
 
 // Slope noise per frame of a least-squares line over n evenly spaced samples of unit noise.
@@ -45,18 +46,26 @@ Eigen::Vector3d fitted_axis(const Capture& c, std::size_t thorax, long centre, l
 
 }  // namespace
 
-double thorax_noise_mm(const Capture& capture, std::size_t thorax) {
+double marker_noise_mm(const Capture& capture, std::size_t marker, int difference_order) {
+  const auto k = std::size_t(std::clamp(difference_order, 1, 8));
+  // Binomial weights of the k-th difference; Var(d_k) = C(2k, k) sigma^2 for white noise.
+  std::vector<double> weight(k + 1, 1.0);
+  for (std::size_t j = 1; j <= k; ++j) weight[j] = -weight[j - 1] * double(k - j + 1) / double(j);
+  double variance_factor = 1.0;
+  for (std::size_t j = 1; j <= k; ++j) variance_factor = variance_factor * double(k + j) / double(j);
   std::vector<double> squares;
-  for (std::size_t f = 0; f + 3 < capture.n_frames(); ++f) {
-    if (!(is_measured_sample(capture, f, thorax) && is_measured_sample(capture, f + 1, thorax) &&
-          is_measured_sample(capture, f + 2, thorax) && is_measured_sample(capture, f + 3, thorax)))
-      continue;
-    const Eigen::Vector3d d3 = capture.position(f + 3, thorax) - 3.0 * capture.position(f + 2, thorax) +
-                               3.0 * capture.position(f + 1, thorax) - capture.position(f, thorax);
-    for (int k = 0; k < 3; ++k) squares.push_back(d3[k] * d3[k]);
+  // A long capture reads every n-th frame's difference only: k_noise_frames of them fix the median.
+  const std::size_t every = std::max<std::size_t>(1, capture.n_frames() / k_noise_frames);
+  std::size_t run = 0;  // consecutive measured frames ending at f
+  for (std::size_t f = 0; f < capture.n_frames(); ++f) {
+    run = is_measured_sample(capture, f, marker) ? run + 1 : 0;
+    if (run < k + 1 || f % every != 0) continue;
+    Eigen::Vector3d d = Eigen::Vector3d::Zero();
+    for (std::size_t j = 0; j <= k; ++j) d += weight[j] * capture.position(f - j, marker);
+    for (int a = 0; a < 3; ++a) squares.push_back(d[a] * d[a]);
   }
   if (squares.size() < 3 * k_min_noise_runs) return k_nan;
-  return std::sqrt(median_in_place(squares) / (20.0 * k_median_chi2_1));  // Var(d3) = 20 sigma^2
+  return std::sqrt(median_in_place(squares) / (variance_factor * k_median_chi2_1));
 }
 
 double thorax_speed_mm_per_frame(const Capture& capture, std::size_t thorax) {
@@ -68,7 +77,7 @@ double thorax_speed_mm_per_frame(const Capture& capture, std::size_t thorax) {
 }
 
 AxisFit choose_axis_fit(const Capture& capture, std::size_t thorax, std::size_t step_m, double period_frames) {
-  AxisFit fit{.noise_mm = thorax_noise_mm(capture, thorax),
+  AxisFit fit{.noise_mm = marker_noise_mm(capture, thorax),
               .speed_mm_per_frame = thorax_speed_mm_per_frame(capture, thorax)};
   if (!(fit.noise_mm >= 0.0) || !(fit.speed_mm_per_frame > 0.0) || step_m == 0) return fit;
   fit.paper_heading_noise_rad = std::sqrt(2.0) * fit.noise_mm / (double(step_m) * fit.speed_mm_per_frame);

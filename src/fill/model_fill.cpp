@@ -6,11 +6,13 @@
 #include <functional>
 #include <limits>
 #include <numeric>
+#include <optional>
 
 #include <fmt/core.h>
 
 #include <papilio/core/parallel.hpp>
 #include <papilio/core/spline.hpp>
+#include <papilio/fill/denoise.hpp>
 #include <papilio/fill/error_calibration.hpp>
 #include <papilio/fill/gap_select.hpp>
 #include <papilio/fill/hankel_predictor.hpp>
@@ -65,16 +67,16 @@ std::vector<std::pair<std::size_t, std::size_t>> consecutive_runs(const std::vec
   return runs;
 }
 
-// The positions of the run frames[0..] of consecutive wanted frames: the predictors of `spec`
-// weighted by the cross-check (or config.only alone); NaN where left missing. Reads measured
-// samples only, so runs can be computed in parallel.
-std::vector<Eigen::Vector3d> predict_run(const WingContext& ctx, std::span<const std::size_t> frames,
-                                         const CrossCheckSpec& spec, const ModelFillConfig& config,
-                                         std::vector<HiddenSample>* hidden) {
+// The positions of the run frames[0..] of consecutive wanted frames: the predictors of `spec` on
+// `ctx` weighted by the cross-check on `check_ctx` (or config.only alone); NaN where left missing.
+// Reads measured samples only, so runs can be computed in parallel.
+std::vector<Eigen::Vector3d> predict_run(const WingContext& ctx, const WingContext& check_ctx,
+                                         std::span<const std::size_t> frames, const CrossCheckSpec& spec,
+                                         const ModelFillConfig& config, std::vector<HiddenSample>* hidden) {
   GapWeights w;
   if (config.only) w.weight[std::size_t(*config.only)] = 1.0;
   else {
-    CrossCheck check = cross_check(ctx, frames.front(), frames.back(), spec, hidden != nullptr);
+    CrossCheck check = cross_check(check_ctx, frames.front(), frames.back(), spec, hidden != nullptr);
     w = check.weights;
     if (hidden) *hidden = std::move(check.hidden);
   }
@@ -95,14 +97,15 @@ std::vector<Eigen::Vector3d> predict_run(const WingContext& ctx, std::span<const
   return out;
 }
 
-// The one-wing run frames[0..]. `other_ctx`: the other wing's, for the cross-check's phase factor
-// (nullptr: none).
-std::vector<Eigen::Vector3d> fill_run(const WingContext& ctx, const WingContext* other_ctx,
+// The one-wing run frames[0..], predicted from `ctx` and cross-checked on `check_ctx` (the same
+// wing, on the capture as measured where ctx reads its denoised view). `other_ctx`: the other
+// wing's on the capture, for the cross-check's phase factor (nullptr: none).
+std::vector<Eigen::Vector3d> fill_run(const WingContext& ctx, const WingContext& check_ctx, const WingContext* other_ctx,
                                       std::span<const std::size_t> frames, const ModelFillConfig& config,
                                       const RunPlan& plan, std::vector<HiddenSample>* hidden) {
-  const CrossCheckSpec spec{k_all_predictors, ctx.default_predictor(), true, plan.n_windows(), other_ctx,
+  const CrossCheckSpec spec{k_all_predictors, check_ctx.default_predictor(), true, plan.n_windows(), other_ctx,
                             plan.skip_unscorable()};
-  return predict_run(ctx, frames, spec, config, hidden);
+  return predict_run(ctx, check_ctx, frames, spec, config, hidden);
 }
 
 // Fills one run of consecutive frames; writes the cross-check's hidden samples to `hidden` when
@@ -121,10 +124,11 @@ constexpr double k_template_min_beats = 0.6;
 // Every run of `wanted` frames of ctx.wing by `fill`: all in parallel (each reads measured
 // samples only), then written (FillMethod::model, no error estimate yet; NaN positions stay
 // missing). Each run is appended to `records` with its cross-check's errors (and hidden samples,
-// as `keep` says).
-void fill_runs(Capture& c, const WingContext& ctx, const std::vector<std::size_t>& wanted, const RunPlan& plan,
-               bool one_wing, std::vector<GapRecord>& records, const RunFill& fill) {
-  const std::size_t wing = ctx.wing;
+// as `keep` says). The errors are against `measured_ctx`'s capture (the capture itself, where the
+// predictions read its denoised view: the estimate is of the error against what was measured).
+void fill_runs(Capture& c, const WingContext& measured_ctx, const std::vector<std::size_t>& wanted,
+               const RunPlan& plan, bool one_wing, std::vector<GapRecord>& records, const RunFill& fill) {
+  const std::size_t wing = measured_ctx.wing;
   const std::vector<std::pair<std::size_t, std::size_t>> runs = consecutive_runs(wanted);
   std::vector<std::vector<Eigen::Vector3d>> filled(runs.size());
   const std::size_t first_record = records.size();
@@ -134,7 +138,8 @@ void fill_runs(Capture& c, const WingContext& ctx, const std::vector<std::size_t
     GapRecord& record = records[first_record + r];
     record = {wing, wanted[i0], wanted[i1], one_wing, {}, {}};
     filled[r] = fill(std::span<const std::size_t>(wanted).subspan(i0, i1 - i0 + 1), &record.hidden);
-    record.calibration = gap_calibration(ctx, record.first, record.last, record.hidden, r % plan.sample_every == 0);
+    record.calibration =
+        gap_calibration(measured_ctx, record.first, record.last, record.hidden, r % plan.sample_every == 0);
     if (!plan.keep_hidden) record.hidden = {};
   });
   for (std::size_t r = 0; r < runs.size(); ++r)
@@ -151,14 +156,15 @@ bool has_complete_frame(const Capture& c, const WingSet& ws) {
 // One-wing frames of `wing` (missing while `other` is measured): every predictor over the whole
 // capture, weighted per gap by the cross-check.
 // Appends each run and its cross-check's hidden samples to `records` (for the Hankel predictor).
-void fill_one_wing(Capture& c, const WingContext& ctx, const WingContext& other_ctx, const ModelFillConfig& config,
-                   const RunPlan& plan, std::vector<GapRecord>& records) {
+// `ctx` and `other_ctx` may read the denoised view; `measured_ctx` is ctx.wing's on the capture.
+void fill_one_wing(Capture& c, const WingContext& ctx, const WingContext& measured_ctx, const WingContext& measured_other,
+                   const ModelFillConfig& config, const RunPlan& plan, std::vector<GapRecord>& records) {
   const std::size_t thorax = ctx.thorax, wing = ctx.wing, other = ctx.other;
   std::vector<std::size_t> wanted;
   for (std::size_t f = 0; f < c.n_frames(); ++f)
     if (c.is_missing(f, wing) && measured(c, f, other) && !c.is_missing(f, thorax)) wanted.push_back(f);
-  fill_runs(c, ctx, wanted, plan, true, records, [&](std::span<const std::size_t> frames, std::vector<HiddenSample>* hidden) {
-    return fill_run(ctx, plan.phase_factor() ? &other_ctx : nullptr, frames, config, plan, hidden);
+  fill_runs(c, measured_ctx, wanted, plan, true, records, [&](std::span<const std::size_t> frames, std::vector<HiddenSample>* hidden) {
+    return fill_run(ctx, measured_ctx, plan.phase_factor() ? &measured_other : nullptr, frames, config, plan, hidden);
   });
 }
 
@@ -190,7 +196,7 @@ void fill_both_missing(Capture& c, const WingContext& ctx, const ModelFillConfig
       set |= predictor_bit(WingPredictor::template_beat);
     const CrossCheckSpec spec{set, WingPredictor::flap_spline, false, plan.n_windows(), nullptr, plan.skip_unscorable()};
     const ModelFillConfig own = config.only && contains(set, *config.only) ? config : ModelFillConfig{};
-    return predict_run(ctx, frames, spec, own, hidden);
+    return predict_run(ctx, ctx, frames, spec, own, hidden);
   });
 }
 
@@ -357,6 +363,20 @@ void note_axis_fit(Capture& c, const AxisFit& fit, FillReport& report) {
   report.notes.push_back("body axis: " + what);
 }
 
+// Where the fill read a denoised view, or the capture was noisy enough for one, the outputs say so
+// (metadata; a note when it was read).
+void note_denoise(Capture& c, const DenoiseChoice& d, FillReport& report) {
+  if (d.noisy && !d.used)
+    c.metadata["fill.denoise"] = fmt::format("not used: more than {} runs of missing wing samples (the cost regime)",
+                                             k_many_runs);
+  if (!d.used) return;
+  const std::string what = fmt::format(
+      "Savitzky-Golay order {} over {} frames (noise thorax {:.3f}, right wing {:.3f}, left wing {:.3f} mm)",
+      k_denoise_order, d.window_frames, d.noise_mm[0], d.noise_mm[1], d.noise_mm[2]);
+  c.metadata["fill.denoise"] = what;
+  report.notes.push_back("one-wing gaps predicted from a denoised view of the measured samples: " + what);
+}
+
 }  // namespace
 
 Expected<FillReport> model_fill(Capture& capture, const FillOptions& options) {
@@ -381,12 +401,24 @@ Expected<FillReport> model_fill(Capture& capture, const FillOptions& options, co
   const bool hankel = options.hankel && !config.only;
   const RunPlan plan = plan_runs(capture, ws, hankel && hankel_applicable(capture.n_frames(), period));
   std::vector<GapRecord> records;
+  DenoiseChoice denoise;
+  const std::optional<Capture> view = denoised_view(capture, ws, period, config.denoise, !plan.many_runs, denoise);
+  note_denoise(capture, denoise, report);
   // Built once: they cache which samples are measured, the measured roll and the wing's flap
   // coordinates, which the fill's own writes (filled samples, never measured ones) do not change.
   const WingContext left{capture, planes, ws.thorax, ws.left, ws.right, period};
   const WingContext right{capture, planes, ws.thorax, ws.right, ws.left, period};
-  fill_one_wing(capture, left, right, config, plan, records);
-  fill_one_wing(capture, right, left, config, plan, records);
+  // The one-wing gaps read the denoised view where the fill chose it (the fill writes into
+  // `capture`); the both-wing gaps never do: on the shared flight 6 (its left wing rough, 0.26 mm,
+  // though not white) the view took both-wings from 13.30 to 15.79 mm (the spline 13.82), where the
+  // noisy synthetic flights gain 3% (4.12 -> 4.01 mm).
+  std::optional<WingContext> view_left, view_right;
+  if (view) {
+    view_left.emplace(*view, planes, ws.thorax, ws.left, ws.right, period);
+    view_right.emplace(*view, planes, ws.thorax, ws.right, ws.left, period);
+  }
+  fill_one_wing(capture, view ? *view_left : left, left, right, config, plan, records);
+  fill_one_wing(capture, view ? *view_right : right, right, left, config, plan, records);
   fill_both_missing(capture, left, config, plan, records);
   fill_both_missing(capture, right, config, plan, records);
   fill_rest_by_spline(capture, ws.thorax, ws.left, period, options.extrapolate);

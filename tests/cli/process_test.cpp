@@ -94,7 +94,9 @@ TEST(CliProcess, ExtrapolateFillsTheEndGaps) {
 // sums below by 0.80 mm and 528 mm^2). The input is a fixed file: synth's noise is not the same
 // under both compilers. Re-pin only when the fill's predictions are meant to change. Re-pinned
 // when the body axis became a 23-frame fit on this noisy thorax (body_axis.hpp): the sums moved
-// by 188 mm and 269953 mm^2 (-986199.49225, 2050215746.930 with the paper's axis).
+// by 188 mm and 269953 mm^2 (-986199.49225, 2050215746.930 with the paper's axis); again when the
+// one-wing gaps read the denoised view of this noisy capture (denoise.hpp): by 118 mm and 123706 mm^2
+// (-986011.34372, 2049945794.386 without it).
 TEST(CliProcess, FillNearAFilledThoraxMatchesItsPinnedValues) {
   TempDir dir;
   const std::string in = (std::filesystem::path(PAPILIO_SOURCE_DIR) / "tests/data/fill/thorax_gaps.txt").string();
@@ -114,8 +116,8 @@ TEST(CliProcess, FillNearAFilledThoraxMatchesItsPinnedValues) {
   }
   EXPECT_GT(thorax_filled, 0u);
   EXPECT_EQ(n, 322u);
-  EXPECT_NEAR(sum_mm, -986011.34372, 0.01);
-  EXPECT_NEAR(sum_sq_mm2, 2049945794.386, 1.0);
+  EXPECT_NEAR(sum_mm, -985893.18137, 0.01);
+  EXPECT_NEAR(sum_sq_mm2, 2050069500.632, 1.0);
 }
 
 TEST(CliProcess, NoHankelLeavesOutThePeriodicPredictor) {

@@ -21,12 +21,15 @@ namespace papilio::fill {
 // synthetic flights (25-frame fit at 0.3 mm, 500 Hz) with every shared flight below it.
 inline constexpr double k_max_heading_noise_rad = 0.25 * std::numbers::pi / 180.0;
 
-// The thorax's measurement noise (mm, standard deviation per coordinate): from the third
-// differences of four consecutive measured frames, sqrt(median(d3^2) / (20 * 0.4549)) over every
-// coordinate (a smooth flight's third difference at 500 Hz is ~0.002 x its undulation, far below;
-// 0.4549 is the median of chi-square with 1 degree of freedom, so the estimate resists spikes).
-// NaN when fewer than 10 such runs exist.
-double thorax_noise_mm(const Capture& capture, std::size_t thorax);
+// A marker's measurement noise (mm, standard deviation per coordinate): from the k-th differences
+// (k = difference_order, 1-8; default 3) of k + 1 consecutive measured frames,
+// sqrt(median(d_k^2) / (C(2k, k) * 0.4549)) over every coordinate (C(6, 3) = 20: a smooth flight's
+// third difference at 500 Hz is ~0.002 x its undulation, far below; a 10 Hz wing's reads as
+// 0.01-0.02 mm; 0.4549 is the median of chi-square with 1 degree of freedom, so the estimate
+// resists spikes). White noise reads the same at every k; a rough but correlated path reads less
+// at higher k (denoise.hpp). A capture longer than 50,000 frames reads every n-th frame's
+// difference, about 50,000 of them. NaN when fewer than 10 such runs exist.
+double marker_noise_mm(const Capture& capture, std::size_t marker, int difference_order = 3);
 
 // Median thorax speed (mm per frame) over consecutive measured frames; NaN when there are none.
 double thorax_speed_mm_per_frame(const Capture& capture, std::size_t thorax);
@@ -34,7 +37,7 @@ double thorax_speed_mm_per_frame(const Capture& capture, std::size_t thorax);
 // How the axis is computed: halfwidth 0 is the paper's; h > 0 is m x the least-squares slope of the
 // thorax over the 2h + 1 frames centred at i + m/2 (the paper's axis spans i..i+m).
 struct AxisFit {
-  double noise_mm = k_nan;                   // thorax_noise_mm
+  double noise_mm = k_nan;                   // marker_noise_mm of the thorax
   double speed_mm_per_frame = k_nan;         // thorax_speed_mm_per_frame
   double paper_heading_noise_rad = k_nan;    // sqrt(2) noise / (m speed), the paper's axis
   std::size_t halfwidth_frames = 0;          // 0: the paper's axis

@@ -38,6 +38,8 @@ double flap_period_frames(const Capture& capture, const WingSet& wings);
 struct ModelFillConfig {
   std::optional<WingPredictor> only;  // this predictor alone; nullopt = all, weighted per gap by the cross-check
                                       // (and the Hankel predictor, when FillOptions::hankel, not with `only`)
+  // Whether the predictions read the denoised view (denoise.hpp); nullopt = as its hold-out test decides.
+  std::optional<bool> denoise;
 };
 
 // The `papilio` method. Order: thorax by spline; one-wing frames (FillMethod::model) by the

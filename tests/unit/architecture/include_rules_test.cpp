@@ -16,7 +16,7 @@ const std::map<std::string, std::set<std::string>> k_allowed = {
     {"core", {"core"}},
     {"io", {"core", "io"}},
     {"smooth", {"core", "smooth"}},
-    {"fill", {"core", "fill"}},
+    {"fill", {"core", "fill", "smooth"}},
     {"clean", {"core", "clean"}},
     {"synth", {"core", "synth"}},
     {"analyze", {"core", "analyze"}},

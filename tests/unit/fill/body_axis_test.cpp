@@ -33,18 +33,18 @@ Capture flying_thorax(double noise_mm, std::uint64_t seed = 1) {
 
 TEST(ThoraxNoise, RecoversTheNoiseOfASmoothFlight) {
   for (std::uint64_t seed = 1; seed <= 5; ++seed) {
-    EXPECT_NEAR(thorax_noise_mm(flying_thorax(0.3, seed), 0), 0.3, 0.03) << seed;
-    EXPECT_NEAR(thorax_noise_mm(flying_thorax(0.05, seed), 0), 0.05, 0.005) << seed;
+    EXPECT_NEAR(marker_noise_mm(flying_thorax(0.3, seed), 0), 0.3, 0.03) << seed;
+    EXPECT_NEAR(marker_noise_mm(flying_thorax(0.05, seed), 0), 0.05, 0.005) << seed;
   }
   // Noise-free: the undulation's third difference, 3 (2 pi 10 / 500)^3 ~ 0.006 mm, is all there is.
-  EXPECT_LT(thorax_noise_mm(flying_thorax(0.0), 0), 0.003);
+  EXPECT_LT(marker_noise_mm(flying_thorax(0.0), 0), 0.003);
 }
 
 TEST(ThoraxNoise, ReadsMeasuredRunsOnlyAndIsNaNWithoutEnough) {
   Capture c = flying_thorax(0.3);
   // Spline-filled samples are not measurements: with every third frame filled no run of four is left.
   for (std::size_t f = 0; f < k_frames; f += 3) c.set_fill(f, 0, FillMethod::spline);
-  EXPECT_TRUE(std::isnan(thorax_noise_mm(c, 0)));
+  EXPECT_TRUE(std::isnan(marker_noise_mm(c, 0)));
   EXPECT_NEAR(thorax_speed_mm_per_frame(flying_thorax(0.0), 0), std::hypot(2.5, 0.3), 0.05);
 }
 

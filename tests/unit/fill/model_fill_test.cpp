@@ -46,7 +46,7 @@ double synthetic_error_mm(const std::string& asymmetry, GapKind kind, const std:
 // The same for model_fill with one predictor alone (`only`) or the cross-check (nullopt).
 double ablation_error_mm(const std::string& asymmetry, GapKind kind, std::optional<WingPredictor> only) {
   return mean_error_mm(asymmetry, kind,
-                       [&](Capture& c) { return model_fill(c, FillOptions{}, ModelFillConfig{only}).has_value(); });
+                       [&](Capture& c) { return model_fill(c, FillOptions{}, ModelFillConfig{only, std::nullopt}).has_value(); });
 }
 
 TEST(ModelFill, RollFromWingVectorRecoversTheMirrorPlane) {
@@ -113,7 +113,7 @@ TEST(ModelFill, WithTooFewWindowsTheEstimateComesFromTheSyntheticModel) {
     const WingSet ws = require_wing_set(c).value();
     test::cut(c, ws.left, 100, 3);
     test::cut(c, ws.left, 200, 3), test::cut(c, ws.right, 200, 3);
-    const Expected<FillReport> report = model_fill(c, FillOptions{}, ModelFillConfig{only});
+    const Expected<FillReport> report = model_fill(c, FillOptions{}, ModelFillConfig{only, std::nullopt});
     ASSERT_TRUE(report);
     bool noted = false;
     for (const std::string& note : report->notes) noted = noted || note.find("synthetic-flight model") != std::string::npos;
@@ -192,7 +192,7 @@ TEST(ModelFill, FollowsTheResidualSwingAtTheStrokeReversalOfANoiseFreeAsymmetric
 
 // Each predictor alone, on random30 gaps: at most max_ratio x the better of paper and spline
 // (measured: mirror residual 0.30 / 0.54, mirror periodic 0.30 / 0.45, template 0.20 / 0.40,
-// two-line mirror 0.25 / 0.50 for mild / strong; the flap spline, alone about the spline on these
+// two-line mirror 0.25 / 0.50 for mild / strong, 0.56 strong since it reads the denoised view; the flap spline, alone about the spline on these
 // flights, is tested on the shared flights: shared_fill_test.cpp).
 struct PredictorCase {
   const char* asymmetry;
@@ -221,7 +221,7 @@ INSTANTIATE_TEST_SUITE_P(Predictors, PredictorMargin,
                                            PredictorCase{"mild", template_beat, 0.25},
                                            PredictorCase{"strong", template_beat, 0.46},
                                            PredictorCase{"mild", mirror_two_line, 0.29},
-                                           PredictorCase{"strong", mirror_two_line, 0.56}));
+                                           PredictorCase{"strong", mirror_two_line, 0.58}));
 
 // The cross-check's weighting against the previous default, the mirror residual alone.
 TEST(ModelFill, CrossCheckWeightingBeatsTheMirrorResidualAlone) {
@@ -278,7 +278,7 @@ TEST(GapSelect, ModelFillFollowsTheCrossCheck) {
   // weight beside the exact spline on this (unflapping, cubic) left wing; below 0.05 without it.
   EXPECT_LT(test::mean_error_mm(c, truth, 2, gapped), 0.1);
   Capture mirror_only = gapped;
-  ASSERT_TRUE(model_fill(mirror_only, FillOptions{}, ModelFillConfig{mirror_residual}));
+  ASSERT_TRUE(model_fill(mirror_only, FillOptions{}, ModelFillConfig{mirror_residual, std::nullopt}));
   EXPECT_GT(test::mean_error_mm(mirror_only, truth, 2, gapped), 1.0);
 }
 

@@ -50,7 +50,7 @@ TEST(SharedFlightFill, FlapSplineBeatsTheSplineWhereBothWingsAreMissing) {
   const std::vector<Capture> flights = shared_flights();
   const double spline = pooled(flights, GapKind::both_wings, fill_spline).mean_mm();
   const double flap = pooled(flights, GapKind::both_wings, [](Capture& c) {
-                        return model_fill(c, FillOptions{}, ModelFillConfig{WingPredictor::flap_spline}).has_value();
+                        return model_fill(c, FillOptions{}, ModelFillConfig{WingPredictor::flap_spline, std::nullopt}).has_value();
                       }).mean_mm();
   EXPECT_LT(flap, 0.95 * spline) << "flap " << flap << " spline " << spline;  // measured 0.92x here, 0.84x over seeds 1-20
 }
