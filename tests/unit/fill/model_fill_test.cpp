@@ -14,6 +14,7 @@
 #include <papilio/fill/registry.hpp>
 #include <papilio/fill/symmetric.hpp>
 #include <papilio/fill/wing_predictors.hpp>
+#include <papilio/synth/synth.hpp>
 
 #include "support/fill_eval.hpp"
 #include "support/mirror_flight.hpp"
@@ -65,6 +66,21 @@ TEST(ModelFill, FlapPeriodOfATenHertzFlightIsFiftyFrames) {
   const auto [observed, truth] = test::synthetic_pair(3, "mild");
   const WingSet ws = require_wing_set(observed).value();
   EXPECT_NEAR(flap_period_frames(observed, ws), 50.0, 1.0);
+}
+
+// The period scales with the rate (lags rate/25..rate/5 frames, the sinusoid's blocks 5 x rate/5):
+// a 10 Hz wingbeat at 100, 200, 1000 and 2000 Hz, four seconds (four blocks at every rate), with
+// the synthetic dropouts (79% of frames miss a marker).
+TEST(ModelFill, FlapPeriodFollowsTheCaptureRate) {
+  for (double rate_hz : {100.0, 200.0, 1000.0, 2000.0}) {
+    synth::SynthOptions o;
+    o.seed = 5;
+    o.rate_hz = rate_hz;
+    o.duration_s = 4.0;
+    o.asymmetry = synth::Asymmetry::strong;
+    const Capture c = synth::generate(o).value().observed;
+    EXPECT_NEAR(flap_period_frames(c, require_wing_set(c).value()), rate_hz / 10.0, 0.03 * rate_hz / 10.0) << rate_hz;
+  }
 }
 
 // Strong asymmetry rolls the body 20 deg at 3.5-4.5 Hz, near half the wingbeat: one wing's height
