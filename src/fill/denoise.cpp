@@ -40,7 +40,9 @@ std::optional<Capture> denoised_view(const Capture& capture, const WingSet& ws, 
     choice.whiteness[i] = marker_noise_mm(capture, markers[i], 5) / choice.noise_mm[i];
     choice.noisy = choice.noisy || choice.whiteness[i] >= k_denoise_min_whiteness;
   }
-  if (!force.value_or(choice.noisy && allowed)) return std::nullopt;
+  choice.period_frames = period_frames;
+  choice.short_wingbeat = period_frames < k_denoise_min_period_frames;  // false when NaN
+  if (!force.value_or(choice.noisy && allowed && !choice.short_wingbeat)) return std::nullopt;
   choice.used = true;
   choice.window_frames = denoise_window_frames(period_frames);
   return denoised_copy(capture, markers, choice.window_frames);

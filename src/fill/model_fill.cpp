@@ -367,8 +367,11 @@ void note_axis_fit(Capture& c, const AxisFit& fit, FillReport& report) {
 // (metadata; a note when it was read).
 void note_denoise(Capture& c, const DenoiseChoice& d, FillReport& report) {
   if (d.noisy && !d.used)
-    c.metadata["fill.denoise"] = fmt::format("not used: more than {} runs of missing wing samples (the cost regime)",
-                                             k_many_runs);
+    c.metadata["fill.denoise"] =
+        d.short_wingbeat
+            ? fmt::format("not used: a wingbeat of {:.1f} frames is shorter than {:.0f} (the view would flatten it)",
+                          d.period_frames, k_denoise_min_period_frames)
+            : fmt::format("not used: more than {} runs of missing wing samples (the cost regime)", k_many_runs);
   if (!d.used) return;
   const std::string what = fmt::format(
       "Savitzky-Golay order {} over {} frames (noise thorax {:.3f}, right wing {:.3f}, left wing {:.3f} mm)",

@@ -34,6 +34,12 @@ inline constexpr double k_denoise_min_whiteness = 0.8;
 // at 15, both flat within 13-19).
 inline constexpr std::size_t k_denoise_order = 4;
 
+// No view where the wingbeat is shorter than this (frames): its shortest window (9 frames) would
+// span more than 0.3 wingbeat and flatten the stroke, as a doubled period's 31 frames did at 500 Hz.
+// Measured (strong, 0.3 mm, `phase`, 20 flights, seeds 381-400): at 100 Hz (10 frames a wingbeat)
+// the view took the fill 3.91 -> 5.18 mm, at 200 Hz 3.28 -> 3.49 (the spline 9.54 and 5.44).
+inline constexpr double k_denoise_min_period_frames = 30.0;
+
 // The view's window (odd, frames): 0.3 wingbeat, within [9, 31]; 15 without a period.
 std::size_t denoise_window_frames(double period_frames);
 
@@ -45,15 +51,18 @@ Capture denoised_copy(const Capture& capture, std::span<const std::size_t> marke
 
 // What the fill decided, for its metadata and note.
 struct DenoiseChoice {
-  bool noisy = false;  // the bound above is passed (white noise)
+  bool noisy = false;           // the bound above is passed (white noise)
+  bool short_wingbeat = false;  // the period is below k_denoise_min_period_frames
   bool used = false;
+  double period_frames = k_nan;
   std::size_t window_frames = 0;
   std::array<double, 3> noise_mm{k_nan, k_nan, k_nan};   // thorax, right, left: marker_noise_mm (3rd differences)
   std::array<double, 3> whiteness{k_nan, k_nan, k_nan};  // 5th-difference noise / 3rd-difference noise
 };
 
 // The view of `capture` (thorax filled) when `force` says so, or (nullopt) when one of its thorax
-// and wings carries white noise above the bound and `allowed`; else nothing. `choice` says which
+// and wings carries white noise above the bound, the wingbeat (if known) is long enough and
+// `allowed`; else nothing. `choice` says which
 // and why. (The fill disallows it in its cost regime, run_plan.hpp.)
 std::optional<Capture> denoised_view(const Capture& capture, const WingSet& ws, double period_frames,
                                      std::optional<bool> force, bool allowed, DenoiseChoice& choice);

@@ -9,6 +9,8 @@
 
 #include <papilio/fill/model_fill.hpp>
 
+#include <papilio/synth/synth.hpp>
+
 #include "support/fill_eval.hpp"
 
 namespace papilio::fill {
@@ -125,6 +127,28 @@ TEST(MarkerNoise, ReadsWhiteNoiseAlikeAtEveryDifferenceOrder) {
   EXPECT_FALSE(denoised_view(white, ws, 50.0, std::nullopt, false, choice).has_value());
   EXPECT_TRUE(choice.noisy);
   EXPECT_FALSE(choice.used);
+  // A wingbeat under 30 frames (a 100 or 200 Hz capture): noisy, but no view; a period not found
+  // does not stop it.
+  EXPECT_FALSE(denoised_view(white, ws, 20.0, std::nullopt, true, choice).has_value());
+  EXPECT_TRUE(choice.noisy && choice.short_wingbeat);
+  EXPECT_FALSE(choice.used);
+  EXPECT_TRUE(denoised_view(white, ws, k_nan, std::nullopt, true, choice).has_value());
+  EXPECT_FALSE(choice.short_wingbeat);
+}
+
+// At 100 Hz (10 frames a wingbeat) the view would flatten the stroke: the fill leaves it out and
+// says why (20 strong flights, seeds 381-400, `phase`: 3.91 mm without it, 5.18 with it).
+TEST(ModelFill, LeavesTheDenoisedViewOutWhereTheWingbeatIsShort) {
+  synth::SynthOptions o;
+  o.seed = 381;
+  o.rate_hz = 100;
+  o.missing_fraction = 0.0;
+  o.asymmetry = synth::Asymmetry::strong;
+  Capture c = synth::generate(o).value().observed;
+  for (std::size_t f = 10; f < 14; ++f) c.clear(f, 2);
+  ASSERT_TRUE(model_fill(c, FillOptions{}, ModelFillConfig{}).has_value());
+  ASSERT_EQ(c.metadata.count("fill.denoise"), 1u);
+  EXPECT_EQ(c.metadata.at("fill.denoise").rfind("not used: a wingbeat of", 0), 0u) << c.metadata.at("fill.denoise");
 }
 
 // The view on the noisy synthetic flights: the fill takes it (metadata), and its `phase` error over
