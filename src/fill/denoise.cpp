@@ -12,6 +12,10 @@ namespace {
 
 constexpr double k_window_beats = 0.3;
 constexpr std::size_t k_min_window = 9, k_max_window = 31, k_unknown_period_window = 15;
+// The shortest wingbeat the view is for is the one whose 0.3 is the shortest window.
+static_assert(k_denoise_min_period_frames * k_window_beats > k_min_window - 1e-9 &&
+                  k_denoise_min_period_frames * k_window_beats < k_min_window + 1e-9,
+              "k_denoise_min_period_frames is k_min_window / k_window_beats");
 
 }  // namespace
 

@@ -156,7 +156,8 @@ bool has_complete_frame(const Capture& c, const WingSet& ws) {
 // One-wing frames of `wing` (missing while `other` is measured): every predictor over the whole
 // capture, weighted per gap by the cross-check.
 // Appends each run and its cross-check's hidden samples to `records` (for the Hankel predictor).
-// `ctx` and `other_ctx` may read the denoised view; `measured_ctx` is ctx.wing's on the capture.
+// `ctx` may read the denoised view; `measured_ctx` and `measured_other` are ctx.wing's and
+// ctx.other's on the capture (the cross-check and its phase factor read them).
 void fill_one_wing(Capture& c, const WingContext& ctx, const WingContext& measured_ctx, const WingContext& measured_other,
                    const ModelFillConfig& config, const RunPlan& plan, std::vector<GapRecord>& records) {
   const std::size_t thorax = ctx.thorax, wing = ctx.wing, other = ctx.other;

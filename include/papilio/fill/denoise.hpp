@@ -62,8 +62,8 @@ struct DenoiseChoice {
 
 // The view of `capture` (thorax filled) when `force` says so, or (nullopt) when one of its thorax
 // and wings carries white noise above the bound, the wingbeat (if known) is long enough and
-// `allowed`; else nothing. `choice` says which
-// and why. (The fill disallows it in its cost regime, run_plan.hpp.)
+// `allowed`; else nothing. `choice` says which and why. (The fill disallows it in its cost
+// regime, run_plan.hpp.)
 std::optional<Capture> denoised_view(const Capture& capture, const WingSet& ws, double period_frames,
                                      std::optional<bool> force, bool allowed, DenoiseChoice& choice);
 

@@ -208,8 +208,9 @@ TEST(ModelFill, FollowsTheResidualSwingAtTheStrokeReversalOfANoiseFreeAsymmetric
 
 // Each predictor alone, on random30 gaps: at most max_ratio x the better of paper and spline
 // (measured: mirror residual 0.30 / 0.54, mirror periodic 0.30 / 0.45, template 0.20 / 0.40,
-// two-line mirror 0.25 / 0.50 for mild / strong, 0.56 strong since it reads the denoised view; the flap spline, alone about the spline on these
-// flights, is tested on the shared flights: shared_fill_test.cpp).
+// two-line mirror 0.25 / 0.50 for mild / strong, 0.56 strong since it reads the denoised view;
+// the flap spline, alone about the spline on these flights, is tested on the shared flights:
+// shared_fill_test.cpp).
 struct PredictorCase {
   const char* asymmetry;
   WingPredictor predictor;
